@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(coopdyn VERSION 0.1.0 DESCRIPTION "Closed-form dynamics of two wheeled robots carrying a beam"
+        LANGUAGES CXX)
+
+set(COOPDYN_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(COOPDYN_BUILD_TESTS "Build the Catch2 test suite" ${COOPDYN_TOP_LEVEL})
+option(COOPDYN_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${COOPDYN_TOP_LEVEL})
+option(COOPDYN_BUILD_APPS "Build the coopdyn command line" ${COOPDYN_TOP_LEVEL})
+option(COOPDYN_WERROR "Treat warnings as errors" OFF)
+option(COOPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(COOPDYN_TOP_LEVEL)
+  add_compile_options(-Wall -Wextra -Wpedantic)
+  if(COOPDYN_WERROR)
+    add_compile_options(-Werror)
+  endif()
+  if(COOPDYN_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Header-only core: coopdyn::coopdyn, the same name inside the build and after install.
+add_library(coopdyn INTERFACE)
+add_library(coopdyn::coopdyn ALIAS coopdyn)
+target_include_directories(coopdyn INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(coopdyn INTERFACE Eigen3::Eigen)
+target_compile_features(coopdyn INTERFACE cxx_std_17)
+
+# Compiled part: the SUNDIALS CVODE forward-dynamics integrator.
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
+add_subdirectory(src)
+
+if(COOPDYN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(COOPDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(COOPDYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Installation and the exported package.
+install(DIRECTORY include/coopdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS coopdyn EXPORT coopdynTargets)
+install(EXPORT coopdynTargets NAMESPACE coopdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+configure_package_config_file(cmake/coopdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/coopdynConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/coopdynConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/coopdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/coopdynConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)

@@ -1,0 +1,1 @@
+# The coopdyn command line is added here.

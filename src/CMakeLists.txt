@@ -1,0 +1,1 @@
+# The compiled part of coopdyn (SUNDIALS CVODE integrator) is added here.
