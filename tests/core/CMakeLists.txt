@@ -1,0 +1,2 @@
+coopdyn_add_test(test_core SOURCES
+  test_parameters.cpp)
