@@ -1,0 +1,2 @@
+coopdyn_add_test(test_control SOURCES
+  test_regressor.cpp)
