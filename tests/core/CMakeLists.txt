@@ -1,2 +1,10 @@
 coopdyn_add_test(test_core SOURCES
-  test_parameters.cpp)
+  test_parameters.cpp
+  test_kinematics.cpp
+  test_dynamics.cpp
+  test_projected.cpp
+  test_energy.cpp
+  test_instantiation.cpp)
+
+# Its own executable: it redefines eigen_assert (see the file).
+coopdyn_add_test(test_allocation SOURCES test_allocation.cpp)

@@ -1,0 +1,69 @@
+// No evaluation path allocates: Eigen's runtime malloc check is armed around
+// every call (EIGEN_RUNTIME_NO_MALLOC makes a heap allocation assert).
+//
+// Eigen reports through eigen_assert, which NDEBUG (Release) disables; it is
+// redefined here to throw in every build type. It changes Eigen's inline
+// functions, so this file is its own test executable (no ODR clash).
+#include <stdexcept>
+#define eigen_assert(x) \
+  do {                  \
+    if (!(x)) throw std::runtime_error("Eigen assertion failed: " #x); \
+  } while (false)
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <catch2/catch.hpp>
+
+#include "coopdyn/coopdyn.hpp"
+#include "support/random_model.hpp"
+
+using namespace coopdyn;
+
+namespace {
+
+// Arms Eigen's check for the lifetime of the guard.
+struct NoMalloc {
+  NoMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
+  ~NoMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
+};
+
+template <typename S>
+double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, const WheelVectorT<S>& u,
+                          const WheelVectorT<S>& a, const WheelVectorT<S>& tau) {
+  NoMalloc guard;
+  const ConfigurationT<S> qd = generalizedVelocity(p, q, u);
+  S sum = kinematicMatrix(p, q).sum() + kinematicMatrixDerivative(p, q, u).sum() +
+          constraintJacobian(p, q).sum() + constraintResidual(p, q, qd).sum();
+  sum += massMatrix(p, q).sum() + coriolisMatrix(p, q, qd).sum() + kineticEnergy(p, q, qd);
+  sum += projectedMassMatrix(p, q).sum() + projectedCoriolisMatrix(p, q, u).sum() + projectedBias(p, q, u).sum();
+  sum += projectedGeneralizedForces(p, u, tau).sum() + generalizedForces(p, u, tau, S(0.01)).sum();
+  sum += inverseDynamics(p, q, u, a).sum() + forwardDynamics(p, q, u, tau, S(0.01)).sum();
+  sum += constraintForces(p, q, u, a, tau).sum();
+  sum += projectedKineticEnergy(p, q, u) + kineticEnergyRate(p, q, u, a) + torquePower(u, tau) +
+         resistancePower(p, u);
+  sum += reference::projectedMassMatrix(p, q).sum() + reference::projectedCoriolisMatrix(p, q, u).sum();
+  return static_cast<double>(sum);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", double, float) {
+  using S = TestType;
+  coopdyn_test::RandomModel rnd(61);
+  const ParametersT<S> p = rnd.parameters().cast<S>();
+  const ConfigurationT<S> q = rnd.configuration().cast<S>();
+  const WheelVectorT<S> u = rnd.wheelSpeeds().cast<S>(), a = rnd.wheelAccelerations().cast<S>(),
+                        tau = rnd.torques().cast<S>();
+  CHECK(std::isfinite(evaluateEverything(p, q, u, a, tau)));
+}
+
+TEST_CASE("the malloc check is armed: a heap allocation inside the guard is caught", "[allocation]") {
+  // Proves the guard works in this build type, so the test above can fail.
+  const auto allocate = [] {
+    NoMalloc guard;
+    Eigen::MatrixXd m(9, 9);
+    m.setZero();
+    return m.sum();
+  };
+  CHECK_THROWS_WITH(allocate(), Catch::Contains("heap allocation is forbidden"));
+  Eigen::MatrixXd allowed(9, 9);  // and allowed again outside the guard
+  CHECK(allowed.size() == 81);
+}
