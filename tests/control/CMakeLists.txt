@@ -1,2 +1,3 @@
 coopdyn_add_test(test_control SOURCES
-  test_regressor.cpp)
+  test_regressor.cpp
+  test_controllers.cpp)
