@@ -1,0 +1,10 @@
+# A small outside project that uses an installed coopdyn through find_package.
+cmake_minimum_required(VERSION 3.25)
+project(coopdyn_consumer LANGUAGES CXX)
+find_package(coopdyn 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE coopdyn::coopdyn)
+if(TARGET coopdyn::integrator)
+  target_link_libraries(consumer PRIVATE coopdyn::integrator)
+  target_compile_definitions(consumer PRIVATE COOPDYN_CONSUMER_HAS_INTEGRATOR=1)
+endif()

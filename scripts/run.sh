@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds coopdyn (Release) and runs the main job:
+# inverse dynamics of the embedded default task into out/inverse.csv, and the
+# paper's figures 4, 5 and 6 as PNG.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOOPDYN_BUILD_TESTS=OFF \
+      -DCOOPDYN_BUILD_BENCHMARKS=OFF
+cmake --build build/release -j "$(nproc)" --target coopdyn_cli
+mkdir -p out
+build/release/apps/coopdyn inverse --out out/inverse.csv
+/usr/bin/python3 apps/plot_figures.py out/inverse.csv --outdir out
+ls -l out

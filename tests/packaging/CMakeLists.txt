@@ -1,0 +1,27 @@
+# 1. The README's quickstart, extracted from README.md at configure time, is
+#    compiled and run, so the snippet cannot rot.
+set(readme ${PROJECT_SOURCE_DIR}/README.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${readme})
+file(READ ${readme} readme_text)
+string(REGEX MATCH "<!-- quickstart -->\n```cpp\n(.*)```\n<!-- /quickstart -->" found "${readme_text}")
+if(NOT found)
+  message(FATAL_ERROR "README.md has no <!-- quickstart --> C++ block")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_quickstart.cpp "${CMAKE_MATCH_1}")
+add_executable(readme_quickstart ${CMAKE_CURRENT_BINARY_DIR}/readme_quickstart.cpp)
+target_link_libraries(readme_quickstart PRIVATE coopdyn::coopdyn)
+add_test(NAME "readme: quickstart compiles and runs" COMMAND readme_quickstart)
+
+# 2. Install into a temporary prefix and build an outside project with
+#    find_package(coopdyn) against it.
+get_directory_property(consumer_options COMPILE_OPTIONS)
+add_test(NAME "packaging: install and build an outside project with find_package(coopdyn)"
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DSANITIZE=${COOPDYN_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties("packaging: install and build an outside project with find_package(coopdyn)"
+                     PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
