@@ -1,0 +1,427 @@
+// ForwardSimulator: RAII over SUNDIALS CVODE (6.4, and only APIs that survive
+// into SUNDIALS 7). See include/coopdyn/forward_simulation.hpp.
+
+#include "coopdyn/forward_simulation.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_types.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include "coopdyn/energy.hpp"
+#include "coopdyn/forward_dynamics.hpp"
+#include "coopdyn/kinematics.hpp"
+
+namespace coopdyn {
+
+namespace {
+
+// x = (q (9), q_N_dot (4), W_tau, W_res).
+constexpr int kQ = 0;
+constexpr int kW = kNumCoordinates;
+constexpr int kTorqueWork = kNumCoordinates + kNumWheels;
+constexpr int kResistanceWork = kTorqueWork + 1;
+constexpr int kStateSize = kResistanceWork + 1;
+using StateVector = Eigen::Matrix<double, kStateSize, 1>;
+
+static_assert(std::is_same<sunrealtype, double>::value,
+              "coopdyn wraps Eigen double storage: SUNDIALS must be built with double precision");
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string formatDouble(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// CVodeGetReturnFlagName returns a malloc'ed string the caller frees.
+std::string cvodeFlagName(int flag) {
+  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
+  return name ? std::string(name.get()) : std::string("flag ") + std::to_string(flag);
+}
+
+// Throws IntegratorError for a negative CVODE return flag.
+void check(int flag, const char* function, double time = kNaN, const std::string& detail = "") {
+  if (flag < 0) throw IntegratorError(function, flag, cvodeFlagName(flag), time, detail);
+}
+
+// Throws IntegratorError for a SUNDIALS constructor that returned nullptr.
+template <typename T>
+T checkCreated(T object, const char* function) {
+  if (object == nullptr) {
+    throw IntegratorError(function, CV_MEM_FAIL, cvodeFlagName(CV_MEM_FAIL), kNaN, "returned NULL");
+  }
+  return object;
+}
+
+// RAII owners. Destructors cannot report a failure, and a failed free leaves
+// nothing to recover, so their return codes are deliberately dropped there.
+class Context {
+ public:
+  Context() {
+#if SUNDIALS_VERSION_MAJOR >= 7
+    check(SUNContext_Create(SUN_COMM_NULL, &ctx_), "SUNContext_Create");
+#else
+    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+#endif
+  }
+  ~Context() {
+    if (ctx_ != nullptr) (void)SUNContext_Free(&ctx_);
+  }
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  SUNContext get() const { return ctx_; }
+
+ private:
+  SUNContext ctx_ = nullptr;
+};
+
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver s) const { (void)SUNLinSolFree(s); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(SUNNonlinearSolver s) const { (void)SUNNonlinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using NonlinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
+using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+
+void validateOptions(const IntegratorOptions& o) {
+  const auto fail = [](const char* field, double value, const char* problem) {
+    throw IntegratorOptionError(field, "= " + formatDouble(value) + " " + problem);
+  };
+  if (o.method != IntegrationMethod::kAdams && o.method != IntegrationMethod::kBdf) {
+    fail("method", static_cast<double>(o.method), "is not kAdams or kBdf");
+  }
+  if (!(std::isfinite(o.relative_tolerance) && o.relative_tolerance > 0.0)) {
+    fail("relative_tolerance", o.relative_tolerance, "must be finite and > 0");
+  }
+  if (!(std::isfinite(o.absolute_tolerance) && o.absolute_tolerance > 0.0)) {
+    fail("absolute_tolerance", o.absolute_tolerance, "must be finite and > 0");
+  }
+  if (o.max_steps <= 0) fail("max_steps", static_cast<double>(o.max_steps), "must be > 0");
+  if (!(std::isfinite(o.max_step) && o.max_step >= 0.0)) fail("max_step", o.max_step, "must be finite and >= 0");
+  if (!(std::isfinite(o.initial_step) && o.initial_step >= 0.0)) {
+    fail("initial_step", o.initial_step, "must be finite and >= 0");
+  }
+  const int order_limit = o.method == IntegrationMethod::kAdams ? 12 : 5;
+  if (o.max_order < 0 || o.max_order > order_limit) {
+    fail("max_order", o.max_order, o.method == IntegrationMethod::kAdams ? "must be in [0, 12] for Adams"
+                                                                         : "must be in [0, 5] for BDF");
+  }
+  if (!(std::isfinite(o.resistance_width) && o.resistance_width >= 0.0)) {
+    fail("resistance_width", o.resistance_width, "must be finite and >= 0");
+  }
+}
+
+}  // namespace
+
+IntegratorError::IntegratorError(const std::string& function, int flag, const std::string& flag_name,
+                                 double time, const std::string& detail)
+    : Error(function + " failed with " + flag_name + " (" + std::to_string(flag) + ")" +
+            (std::isnan(time) ? std::string() : " at t = " + formatDouble(time) + " s") +
+            (detail.empty() ? std::string() : ": " + detail)),
+      function_(function),
+      flag_(flag),
+      flag_name_(flag_name),
+      time_(time) {}
+
+struct ForwardSimulator::Impl {
+  // The context is declared first, so it is destroyed last, after every
+  // SUNDIALS object created in it.
+  Context context;
+  Parameters p;
+  TorqueFunction torque;
+  IntegratorOptions options;
+  StateVector x = StateVector::Zero();  // storage that x_vector wraps (N_VMake_Serial)
+  VectorPtr x_vector;
+  // Solver objects: cvode is declared last so that it is freed before the
+  // solvers it uses (resetSolver() frees in the same order).
+  MatrixPtr jacobian;
+  LinearSolverPtr linear_solver;
+  NonlinearSolverPtr nonlinear_solver;
+  CvodePtr cvode;
+  double t = 0.0;         // current output time
+  bool started = false;   // reset() has been called and no failure since
+  // Filled by the right-hand side, which must not throw through CVODE.
+  std::exception_ptr pending_exception;
+  std::string rhs_failure;
+
+  Impl(const Parameters& params, TorqueFunction f, const IntegratorOptions& o)
+      : p(params), torque(std::move(f)), options(o) {
+    x_vector.reset(checkCreated(N_VMake_Serial(kStateSize, x.data(), context.get()), "N_VMake_Serial"));
+  }
+
+  void releaseSolver() {
+    cvode.reset();
+    nonlinear_solver.reset();
+    linear_solver.reset();
+    jacobian.reset();
+  }
+
+  // Creates a fresh CVODE memory at (t0, x): reset() starts from scratch, so
+  // no option (a stop time, a step size) lingers from a previous run.
+  void createSolver(double t0) {
+    releaseSolver();
+    const bool bdf = options.method == IntegrationMethod::kBdf;
+    cvode.reset(checkCreated(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context.get()), "CVodeCreate"));
+    void* mem = cvode.get();
+    check(CVodeInit(mem, &Impl::rhs, t0, x_vector.get()), "CVodeInit", t0);
+    check(CVodeSetUserData(mem, this), "CVodeSetUserData", t0);
+    check(CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance), "CVodeSStolerances",
+          t0);
+    check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps", t0);
+    if (options.max_step > 0.0) check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep", t0);
+    if (options.initial_step > 0.0) check(CVodeSetInitStep(mem, options.initial_step), "CVodeSetInitStep", t0);
+    if (options.max_order > 0) check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd", t0);
+    if (bdf) {
+      // Newton iteration (CVODE's default nonlinear solver) with a dense LU
+      // of a difference-quotient Jacobian: 15 unknowns, nothing to exploit.
+      jacobian.reset(checkCreated(SUNDenseMatrix(kStateSize, kStateSize, context.get()), "SUNDenseMatrix"));
+      linear_solver.reset(
+          checkCreated(SUNLinSol_Dense(x_vector.get(), jacobian.get(), context.get()), "SUNLinSol_Dense"));
+      check(CVodeSetLinearSolver(mem, linear_solver.get(), jacobian.get()), "CVodeSetLinearSolver", t0);
+    } else {
+      // Adams with fixed-point (functional) iteration, the classical
+      // non-stiff pairing: no Jacobian, no linear solver.
+      nonlinear_solver.reset(
+          checkCreated(SUNNonlinSol_FixedPoint(x_vector.get(), 0, context.get()), "SUNNonlinSol_FixedPoint"));
+      check(CVodeSetNonlinearSolver(mem, nonlinear_solver.get()), "CVodeSetNonlinearSolver", t0);
+    }
+  }
+
+  // dx/dt at (t, x) under torques tau. Allocation-free.
+  template <typename DerivedX, typename DerivedDX>
+  void derivative(const Eigen::MatrixBase<DerivedX>& state, const WheelVector& tau,
+                  Eigen::MatrixBase<DerivedDX>& dx) const {
+    const Configuration q = state.template segment<kNumCoordinates>(kQ);
+    const WheelVector w = state.template segment<kNumWheels>(kW);
+    const double width = options.resistance_width;
+    dx.template segment<kNumCoordinates>(kQ) = generalizedVelocity(p, q, w);
+    dx.template segment<kNumWheels>(kW) = forwardDynamics(p, q, w, tau, width);
+    dx(kTorqueWork) = torquePower(w, tau);
+    dx(kResistanceWork) = resistancePower(p, w, width);
+  }
+
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
+
+  // Turns a failed CVode call into the caller's exception or IntegratorError.
+  [[noreturn]] void fail(int flag, double t_reached, double t_requested) {
+    started = false;
+    if (pending_exception) {
+      std::exception_ptr e = std::move(pending_exception);
+      pending_exception = nullptr;
+      std::rethrow_exception(e);
+    }
+    std::string detail = rhs_failure;
+    rhs_failure.clear();
+    if (detail.empty()) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "requested t = " << t_requested;
+      if (flag == CV_TOO_MUCH_WORK) os << "; more than max_steps = " << options.max_steps << " steps";
+      if (flag == CV_TOO_MUCH_ACC) os << "; tolerances too tight for double precision";
+      detail = os.str();
+    }
+    throw IntegratorError("CVode", flag, cvodeFlagName(flag), t_reached, detail);
+  }
+
+  SimulationSample sample() const {
+    SimulationSample s;
+    s.t = t;
+    s.q = x.segment<kNumCoordinates>(kQ);
+    s.qN_dot = x.segment<kNumWheels>(kW);
+    s.tau = torque(t, s.q, s.qN_dot);
+    if (!s.tau.allFinite()) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "the torque callable returned [" << s.tau.transpose() << "] at an output sample";
+      throw IntegratorError("TorqueFunction", 0, "non-finite torque", t, os.str());
+    }
+    s.qN_ddot = forwardDynamics(p, s.q, s.qN_dot, s.tau, options.resistance_width);
+    s.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
+    s.torque_work = x(kTorqueWork);
+    s.resistance_work = x(kResistanceWork);
+    return s;
+  }
+};
+
+// The right-hand side CVODE calls. Never lets an exception escape into C:
+// it stores it and returns -1 (unrecoverable), and advance() rethrows it
+// after CVode has returned, whatever flag CVode returned. A non-finite torque is unrecoverable (a smaller
+// step will not cure it); a non-finite state is recoverable, so CVODE retries
+// with a smaller step.
+int ForwardSimulator::Impl::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* self = static_cast<Impl*>(user_data);
+  // Sticky: once the torque callable has failed, every later call fails too.
+  // SUNDIALS 6's fixed-point solver (Adams) turns an unrecoverable failure
+  // into a convergence failure; CVODE would then shrink the step and creep
+  // up to the failing time until max_steps. Failing every retry makes it stop
+  // after its few convergence-failure retries (CV_CONV_FAILURE) instead.
+  if (self->pending_exception || !self->rhs_failure.empty()) return -1;
+  try {
+    const Eigen::Map<const StateVector> state(N_VGetArrayPointer(y));
+    Eigen::Map<StateVector> dx(N_VGetArrayPointer(ydot));
+    if (!state.allFinite()) return 1;
+    const Configuration q = state.segment<kNumCoordinates>(kQ);
+    const WheelVector w = state.segment<kNumWheels>(kW);
+    const WheelVector tau = self->torque(t, q, w);
+    if (!tau.allFinite()) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "the torque callable returned [" << tau.transpose() << "] at t = " << t;
+      self->rhs_failure = os.str();
+      return -1;
+    }
+    self->derivative(state, tau, dx);
+    return dx.allFinite() ? 0 : 1;
+  } catch (...) {
+    self->pending_exception = std::current_exception();
+    return -1;
+  }
+}
+
+ForwardSimulator::ForwardSimulator(const Parameters& p, TorqueFunction torque, const IntegratorOptions& options) {
+  p.validate();
+  validateOptions(options);
+  if (!torque) throw IntegratorOptionError("torque", "the torque callable is empty");
+  impl_ = std::make_unique<Impl>(p, std::move(torque), options);
+}
+
+ForwardSimulator::~ForwardSimulator() = default;
+ForwardSimulator::ForwardSimulator(ForwardSimulator&&) noexcept = default;
+ForwardSimulator& ForwardSimulator::operator=(ForwardSimulator&&) noexcept = default;
+
+void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVector& qN_dot0) {
+  if (!std::isfinite(t0)) throw IntegratorOptionError("t0", "= " + formatDouble(t0) + " must be finite");
+  if (!q0.allFinite() || !qN_dot0.allFinite()) {
+    throw IntegratorOptionError("initial state", "must be finite");
+  }
+  Impl& s = *impl_;
+  s.started = false;
+  s.pending_exception = nullptr;
+  s.rhs_failure.clear();
+  s.x.segment<kNumCoordinates>(kQ) = q0;
+  s.x.segment<kNumWheels>(kW) = qN_dot0;
+  s.x(kTorqueWork) = 0.0;
+  s.x(kResistanceWork) = 0.0;
+  s.t = t0;
+  s.createSolver(t0);
+  s.started = true;
+}
+
+void ForwardSimulator::setStopTime(double t_stop) {
+  Impl& s = *impl_;
+  if (!s.started) throw IntegratorError("CVodeSetStopTime", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
+                                        "call reset() first");
+  check(CVodeSetStopTime(s.cvode.get(), t_stop), "CVodeSetStopTime", s.t);
+}
+
+SimulationSample ForwardSimulator::advance(double t_out) {
+  Impl& s = *impl_;
+  if (!s.started) {
+    throw IntegratorError("CVode", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
+                          "call reset() first (also after a failure)");
+  }
+  if (!(t_out >= s.t)) {
+    throw IntegratorOptionError("t_out", "= " + formatDouble(t_out) + " is before the current time " +
+                                             formatDouble(s.t));
+  }
+  if (t_out > s.t) {
+    sunrealtype t_reached = s.t;
+    const int flag = CVode(s.cvode.get(), t_out, s.x_vector.get(), &t_reached, CV_NORMAL);
+    if (flag < 0) s.fail(flag, t_reached, t_out);
+    // A stored failure with a success flag cannot happen (the RHS fails every
+    // call after one), but never drop one silently.
+    if (s.pending_exception || !s.rhs_failure.empty()) s.fail(CV_RHSFUNC_FAIL, t_reached, t_out);
+    s.t = t_out;
+  }
+  return s.sample();
+}
+
+std::vector<SimulationSample> ForwardSimulator::run(double t0, const Configuration& q0,
+                                                    const WheelVector& qN_dot0,
+                                                    const std::vector<double>& times) {
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double previous = i == 0 ? t0 : times[i - 1];
+    if (!(std::isfinite(times[i]) && times[i] >= previous)) {
+      throw IntegratorOptionError("times[" + std::to_string(i) + "]",
+                                  "= " + formatDouble(times[i]) + " must be finite, >= t0 and non-decreasing");
+    }
+  }
+  reset(t0, q0, qN_dot0);
+  std::vector<SimulationSample> samples;
+  samples.reserve(times.size());
+  if (!times.empty() && times.back() > t0) setStopTime(times.back());
+  for (const double t : times) samples.push_back(advance(t));
+  return samples;
+}
+
+SimulationSample ForwardSimulator::current() const { return impl_->sample(); }
+
+double ForwardSimulator::time() const { return impl_->t; }
+
+IntegratorStatistics ForwardSimulator::statistics() const {
+  const Impl& s = *impl_;
+  IntegratorStatistics st;
+  if (!s.cvode) return st;
+  void* mem = s.cvode.get();
+  long nlinsetups = 0;
+  int qlast = 0, qcur = 0;
+  sunrealtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
+  check(CVodeGetIntegratorStats(mem, &st.steps, &st.rhs_evaluations, &nlinsetups, &st.error_test_failures,
+                                &qlast, &qcur, &hinused, &hlast, &hcur, &tcur),
+        "CVodeGetIntegratorStats");
+  check(CVodeGetNonlinSolvStats(mem, &st.nonlinear_iterations, &st.nonlinear_convergence_failures),
+        "CVodeGetNonlinSolvStats");
+  if (s.options.method == IntegrationMethod::kBdf) {
+    check(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
+    check(CVodeGetNumLinRhsEvals(mem, &st.rhs_evaluations_for_jacobian), "CVodeGetNumLinRhsEvals");
+    st.linear_solver_setups = nlinsetups;
+  }
+  st.last_order = qlast;
+  st.last_step = hlast;
+  st.current_time = tcur;
+  return st;
+}
+
+const IntegratorOptions& ForwardSimulator::options() const { return impl_->options; }
+
+const Parameters& ForwardSimulator::parameters() const { return impl_->p; }
+
+SimulationResult simulate(const Parameters& p, const TorqueFunction& torque, double t0, const Configuration& q0,
+                          const WheelVector& qN_dot0, const std::vector<double>& times,
+                          const IntegratorOptions& options) {
+  ForwardSimulator sim(p, torque, options);
+  SimulationResult result;
+  result.samples = sim.run(t0, q0, qN_dot0, times);
+  result.statistics = sim.statistics();
+  return result;
+}
+
+}  // namespace coopdyn
