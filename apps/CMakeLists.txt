@@ -1,1 +1,24 @@
-# The coopdyn command line is added here.
+# The coopdyn command line: one executable, one source file per subcommand.
+# A subcommand is apps/<name>_command.cpp and registers itself (commands.hpp),
+# so adding one needs no change here (re-run cmake to pick up a new file).
+find_package(CLI11 2.1 REQUIRED)
+
+file(GLOB COOPDYN_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
+
+# Shared, reusable code for every subcommand: options, config files, atomic CSV.
+add_library(coopdyn_cli STATIC cli_options.cpp csv_writer.cpp)
+target_include_directories(coopdyn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(coopdyn_cli PUBLIC coopdyn::coopdyn CLI11::CLI11)
+
+# The commands are compiled into the executable itself (not a static library),
+# so their self-registering initializers are always linked in.
+add_executable(coopdyn_app main.cpp ${COOPDYN_COMMAND_SOURCES})
+set_target_properties(coopdyn_app PROPERTIES OUTPUT_NAME coopdyn)
+target_link_libraries(coopdyn_app PRIVATE coopdyn_cli coopdyn::coopdyn CLI11::CLI11)
+# A subcommand needing more (libraries, definitions) may add apps/<name>_command.cmake,
+# included here, e.g. target_link_libraries(coopdyn_app PRIVATE coopdyn::integrator).
+file(GLOB COOPDYN_COMMAND_CMAKE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cmake)
+foreach(extra ${COOPDYN_COMMAND_CMAKE})
+  include(${extra})
+endforeach()
+install(TARGETS coopdyn_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

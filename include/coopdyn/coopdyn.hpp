@@ -17,3 +17,7 @@
 #include "coopdyn/rolling_resistance.hpp"
 #include "coopdyn/scalar.hpp"
 #include "coopdyn/types.hpp"
+#include "coopdyn/velocity_profile.hpp"
+#include "coopdyn/path.hpp"
+#include "coopdyn/formation_kinematics.hpp"
+#include "coopdyn/task.hpp"

@@ -1,0 +1,126 @@
+#pragma once
+/// @file cli_options.hpp
+/// @brief Options shared by the `coopdyn` subcommands (inverse, simulate,
+/// track): the physical parameters in the paper's symbols, the task (profiles,
+/// formation, start pose, duration, sample rate), `--config FILE` /
+/// `--save-config FILE`, and running an app with one-line errors.
+///
+/// Pattern for a subcommand (see inverse_command.cpp):
+///
+///     struct MyOptions { ParameterOptions params; TaskOptions task; ConfigFileOptions config; ... };
+///     void addMyCommand(CLI::App& app) {
+///       CLI::App* sub = app.add_subcommand("my", "...");
+///       auto o = std::make_shared<MyOptions>();   // outlives parsing: owned by the callback
+///       o->params.add(*sub); o->task.add(*sub); o->config.add(*sub);
+///       sub->callback([o] { ...; o->params.resolve(); o->task.resolve(); ... });
+///     }
+///
+/// Config files are read by CLI11 (TOML or INI, `key = value`, keys are the
+/// long option names without "--"); an unknown key is an error. A config
+/// written by ConfigWriter with every effective value in "%.17g" reads back
+/// to the same doubles, so a run from it reproduces the same output bit for bit.
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "coopdyn/parameters.hpp"
+#include "coopdyn/task.hpp"
+
+namespace coopdyn::cli {
+
+/// Collects `key = value` lines of a TOML config file, in insertion order.
+class ConfigWriter {
+ public:
+  /// A "# text" line.
+  void comment(const std::string& text);
+  /// key = %.17g
+  void set(const std::string& key, double value);
+  /// key = [%.17g, ...]
+  void set(const std::string& key, const std::vector<double>& values);
+  /// key = "value" (no quotes or backslashes allowed inside)
+  void set(const std::string& key, const std::string& value);
+  /// The whole file.
+  const std::string& str() const { return text_; }
+  /// Writes the file atomically (temporary file, then rename); throws OutputError.
+  void write(const std::string& path) const;
+
+ private:
+  std::string text_;
+};
+
+/// Options for every physical parameter, named with the paper's symbols:
+/// --m0 --m1 --m11 --I0z --Iz1 --Iz11 --Ix11 --r --l --l1 --l2
+/// --f_11 --f_21 --f_12 --f_22 --N_11 --N_21 --N_12 --N_22 (SI units).
+/// Defaults: Parameters::defaults() (docs/model.md). N_ij not given is the
+/// static load g (m0/2 + m1 + 2 m11)/2 of the resolved masses.
+class ParameterOptions {
+ public:
+  ParameterOptions();
+  /// Registers the options in `app` (group "Parameters").
+  void add(CLI::App& app);
+  /// The effective parameters after parsing; throws ParameterError naming the field.
+  Parameters resolve() const;
+  /// Writes every parameter of `p` to the config (all N_ij explicitly).
+  static void save(ConfigWriter& config, const Parameters& p);
+
+ private:
+  Parameters p_;
+  std::array<CLI::Option*, 4> nOptions_{};
+};
+
+/// Options for the task:
+/// --formation tandem|abreast, --v_initial, --v_segments T1 v1 T2 v2 ...,
+/// --omega_initial, --omega_segments T1 w1 ..., --x0 --y0 --theta0,
+/// --duration (default: the end of the longer profile), --rate (Hz, default 1000).
+/// A segment (T, target) moves the profile to `target` over T seconds with a
+/// quintic smoothstep; a target equal to the current value is a hold.
+/// Defaults: Task::defaultTask().
+class TaskOptions {
+ public:
+  TaskOptions();
+  /// Registers the options in `app` (group "Task").
+  void add(CLI::App& app);
+  /// The effective task after parsing; throws TrajectoryError naming the problem.
+  Task resolve() const;
+  /// The sample rate (Hz); throws TrajectoryError unless finite and > 0.
+  double rate() const;
+  /// Writes every task option of `task` and the rate to the config.
+  static void save(ConfigWriter& config, const Task& task, double rate);
+
+ private:
+  std::string formation_;
+  double vInitial_ = 0.0, omegaInitial_ = 0.0;
+  std::vector<double> vSegments_, omegaSegments_;
+  double x0_ = 0.0, y0_ = 0.0, theta0_ = 0.0;
+  double duration_ = 0.0;
+  double rate_ = 1000.0;
+  CLI::Option* durationOption_ = nullptr;
+};
+
+/// --config FILE (read options from a TOML/INI file; unknown keys are an
+/// error; command-line values win over the file's) and --save-config FILE
+/// (write the complete effective configuration).
+class ConfigFileOptions {
+ public:
+  void add(CLI::App& app);
+  bool saveRequested() const { return !savePath_.empty(); }
+  const std::string& savePath() const { return savePath_; }
+
+ private:
+  std::string savePath_;
+};
+
+/// The segments of a profile as flat pairs [T1, target1, T2, target2, ...].
+std::vector<double> flattenSegments(const VelocityProfile& profile);
+
+/// Parses argv with `app`, running the selected subcommand's callback.
+/// Returns the exit code: 0 on success (and for --help), otherwise prints one
+/// line "coopdyn: error: <problem>" to stderr and returns 2 for a usage or
+/// config error, 1 for a model, task or output error.
+int runApp(CLI::App& app, int argc, char** argv);
+
+}  // namespace coopdyn::cli
