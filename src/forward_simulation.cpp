@@ -11,6 +11,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -34,11 +35,15 @@ constexpr int kTorqueWork = kNumCoordinates + kNumWheels;
 constexpr int kResistanceWork = kTorqueWork + 1;
 constexpr int kStateSize = kResistanceWork + 1;
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
+// The storage CVODE integrates: the plant's states, then the first
+// controller_states entries of a ControllerFunction's own states.
+using StateStorage = Eigen::Matrix<double, kStateSize + kMaxControllerStates, 1>;
 
 static_assert(std::is_same<sunrealtype, double>::value,
               "coopdyn wraps Eigen double storage: SUNDIALS must be built with double precision");
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInfinity = std::numeric_limits<double>::infinity();
 
 std::string formatDouble(double v) {
   std::ostringstream os;
@@ -157,8 +162,11 @@ struct ForwardSimulator::Impl {
   Context context;
   Parameters p;
   TorqueFunction torque;
+  ControllerFunction controller;  // used instead of torque when set
+  int controller_states = 0;
+  ControllerState next_z0;        // the controller's states at the next reset(): zero unless given
   IntegratorOptions options;
-  StateVector x = StateVector::Zero();  // storage that x_vector wraps (N_VMake_Serial)
+  StateStorage x = StateStorage::Zero();  // storage that x_vector wraps (N_VMake_Serial)
   VectorPtr x_vector;
   // Solver objects: cvode is declared last so that it is freed before the
   // solvers it uses (resetSolver() frees in the same order).
@@ -166,15 +174,45 @@ struct ForwardSimulator::Impl {
   LinearSolverPtr linear_solver;
   NonlinearSolverPtr nonlinear_solver;
   CvodePtr cvode;
-  double t = 0.0;         // current output time
+  double t = 0.0;         // current output time; x holds the state there
   bool started = false;   // reset() has been called and no failure since
+  std::vector<double> breakpoints;  // sorted, distinct
+  double segment_end = kInfinity;   // the next breakpoint after the last (re)start
+  double user_stop = kInfinity;     // setStopTime(), until the next reset()
+  IntegratorStatistics finished;    // counters of the segments before the last restart
   // Filled by the right-hand side, which must not throw through CVODE.
   std::exception_ptr pending_exception;
   std::string rhs_failure;
 
   Impl(const Parameters& params, TorqueFunction f, const IntegratorOptions& o)
       : p(params), torque(std::move(f)), options(o) {
-    x_vector.reset(checkCreated(N_VMake_Serial(kStateSize, x.data(), context.get()), "N_VMake_Serial"));
+    x_vector.reset(checkCreated(N_VMake_Serial(size(), x.data(), context.get()), "N_VMake_Serial"));
+  }
+
+  Impl(const Parameters& params, ControllerFunction c, int nz, const IntegratorOptions& o)
+      : p(params), controller(std::move(c)), controller_states(nz), next_z0(ControllerState::Zero(nz)), options(o) {
+    x_vector.reset(checkCreated(N_VMake_Serial(size(), x.data(), context.get()), "N_VMake_Serial"));
+  }
+
+  int size() const { return kStateSize + controller_states; }
+
+  // The torques at (t, state), from the torque callable or the controller;
+  // the controller's z_dot goes to z_dot_out (controller_states entries).
+  // Throws IntegratorError for a wrongly sized z_dot.
+  WheelVector torquesAt(double t, const double* state, double* z_dot_out) const {
+    const Configuration q = Eigen::Map<const Configuration>(state + kQ);
+    const WheelVector w = Eigen::Map<const WheelVector>(state + kW);
+    if (!controller) return torque(t, q, w);
+    const ControllerState z = Eigen::Map<const Eigen::VectorXd>(state + kStateSize, controller_states);
+    ControllerState z_dot = ControllerState::Zero(controller_states);
+    const WheelVector tau = controller(t, q, w, z, z_dot);
+    if (z_dot.size() != controller_states) {
+      throw IntegratorError("ControllerFunction", 0, "wrong z_dot size", t,
+                            "expected " + std::to_string(controller_states) + ", got " +
+                                std::to_string(z_dot.size()));
+    }
+    if (z_dot_out != nullptr) Eigen::Map<Eigen::VectorXd>(z_dot_out, controller_states) = z_dot;
+    return tau;
   }
 
   void releaseSolver() {
@@ -201,8 +239,9 @@ struct ForwardSimulator::Impl {
     if (options.max_order > 0) check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd", t0);
     if (bdf) {
       // Newton iteration (CVODE's default nonlinear solver) with a dense LU
-      // of a difference-quotient Jacobian: 15 unknowns, nothing to exploit.
-      jacobian.reset(checkCreated(SUNDenseMatrix(kStateSize, kStateSize, context.get()), "SUNDenseMatrix"));
+      // of a difference-quotient Jacobian: 15 unknowns (plus the controller's
+      // states), nothing to exploit.
+      jacobian.reset(checkCreated(SUNDenseMatrix(size(), size(), context.get()), "SUNDenseMatrix"));
       linear_solver.reset(
           checkCreated(SUNLinSol_Dense(x_vector.get(), jacobian.get(), context.get()), "SUNLinSol_Dense"));
       check(CVodeSetLinearSolver(mem, linear_solver.get(), jacobian.get()), "CVodeSetLinearSolver", t0);
@@ -230,6 +269,62 @@ struct ForwardSimulator::Impl {
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
 
+  double nextBreakpoint(double after) const {
+    const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), after);
+    return it == breakpoints.end() ? kInfinity : *it;
+  }
+
+  // CVODE's stop time: the next breakpoint or the caller's stop time.
+  void applyStopTime() {
+    const double stop = std::min(segment_end, user_stop);
+    if (stop < kInfinity) check(CVodeSetStopTime(cvode.get(), stop), "CVodeSetStopTime", t);
+  }
+
+  // Restarts CVODE at the breakpoint t == segment_end from the state x.
+  void restartAtBreakpoint() {
+    finished = add(finished, counters());
+    check(CVodeReInit(cvode.get(), t, x_vector.get()), "CVodeReInit", t);
+    segment_end = nextBreakpoint(t);
+    applyStopTime();
+  }
+
+  // CVODE's counters since the last (re)start.
+  IntegratorStatistics counters() const {
+    IntegratorStatistics st;
+    void* mem = cvode.get();
+    long nlinsetups = 0;
+    int qlast = 0, qcur = 0;
+    sunrealtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
+    check(CVodeGetIntegratorStats(mem, &st.steps, &st.rhs_evaluations, &nlinsetups, &st.error_test_failures,
+                                  &qlast, &qcur, &hinused, &hlast, &hcur, &tcur),
+          "CVodeGetIntegratorStats");
+    check(CVodeGetNonlinSolvStats(mem, &st.nonlinear_iterations, &st.nonlinear_convergence_failures),
+          "CVodeGetNonlinSolvStats");
+    if (options.method == IntegrationMethod::kBdf) {
+      check(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
+      check(CVodeGetNumLinRhsEvals(mem, &st.rhs_evaluations_for_jacobian), "CVodeGetNumLinRhsEvals");
+      st.linear_solver_setups = nlinsetups;
+    }
+    st.last_order = qlast;
+    st.last_step = hlast;
+    st.current_time = tcur;
+    return st;
+  }
+
+  // Sums the counters; the last_* fields and the time come from b.
+  static IntegratorStatistics add(const IntegratorStatistics& a, const IntegratorStatistics& b) {
+    IntegratorStatistics s = b;
+    s.steps += a.steps;
+    s.rhs_evaluations += a.rhs_evaluations;
+    s.error_test_failures += a.error_test_failures;
+    s.nonlinear_iterations += a.nonlinear_iterations;
+    s.nonlinear_convergence_failures += a.nonlinear_convergence_failures;
+    s.jacobian_evaluations += a.jacobian_evaluations;
+    s.rhs_evaluations_for_jacobian += a.rhs_evaluations_for_jacobian;
+    s.linear_solver_setups += a.linear_solver_setups;
+    return s;
+  }
+
   // Turns a failed CVode call into the caller's exception or IntegratorError.
   [[noreturn]] void fail(int flag, double t_reached, double t_requested) {
     started = false;
@@ -256,7 +351,7 @@ struct ForwardSimulator::Impl {
     s.t = t;
     s.q = x.segment<kNumCoordinates>(kQ);
     s.qN_dot = x.segment<kNumWheels>(kW);
-    s.tau = torque(t, s.q, s.qN_dot);
+    s.tau = torquesAt(t, x.data(), nullptr);
     if (!s.tau.allFinite()) {
       std::ostringstream os;
       os.precision(17);
@@ -267,6 +362,7 @@ struct ForwardSimulator::Impl {
     s.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
     s.torque_work = x(kTorqueWork);
     s.resistance_work = x(kResistanceWork);
+    s.z = x.segment(kStateSize, controller_states);
     return s;
   }
 };
@@ -288,9 +384,11 @@ int ForwardSimulator::Impl::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* 
     const Eigen::Map<const StateVector> state(N_VGetArrayPointer(y));
     Eigen::Map<StateVector> dx(N_VGetArrayPointer(ydot));
     if (!state.allFinite()) return 1;
-    const Configuration q = state.segment<kNumCoordinates>(kQ);
-    const WheelVector w = state.segment<kNumWheels>(kW);
-    const WheelVector tau = self->torque(t, q, w);
+    if (self->controller &&
+        !Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y) + kStateSize, self->controller_states).allFinite()) {
+      return 1;
+    }
+    const WheelVector tau = self->torquesAt(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot) + kStateSize);
     if (!tau.allFinite()) {
       std::ostringstream os;
       os.precision(17);
@@ -313,6 +411,18 @@ ForwardSimulator::ForwardSimulator(const Parameters& p, TorqueFunction torque, c
   impl_ = std::make_unique<Impl>(p, std::move(torque), options);
 }
 
+ForwardSimulator::ForwardSimulator(const Parameters& p, ControllerFunction controller, int controller_states,
+                                   const IntegratorOptions& options) {
+  p.validate();
+  validateOptions(options);
+  if (!controller) throw IntegratorOptionError("controller", "the controller callable is empty");
+  if (controller_states < 0 || controller_states > kMaxControllerStates) {
+    throw IntegratorOptionError("controller_states", "= " + std::to_string(controller_states) + " must be in [0, " +
+                                                         std::to_string(kMaxControllerStates) + "]");
+  }
+  impl_ = std::make_unique<Impl>(p, std::move(controller), controller_states, options);
+}
+
 ForwardSimulator::~ForwardSimulator() = default;
 ForwardSimulator::ForwardSimulator(ForwardSimulator&&) noexcept = default;
 ForwardSimulator& ForwardSimulator::operator=(ForwardSimulator&&) noexcept = default;
@@ -330,16 +440,50 @@ void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVect
   s.x.segment<kNumWheels>(kW) = qN_dot0;
   s.x(kTorqueWork) = 0.0;
   s.x(kResistanceWork) = 0.0;
+  s.x.segment(kStateSize, s.controller_states) = s.next_z0;
+  s.next_z0.setZero();
   s.t = t0;
+  s.finished = IntegratorStatistics{};
+  s.user_stop = kInfinity;
   s.createSolver(t0);
+  s.segment_end = s.nextBreakpoint(t0);
+  s.applyStopTime();
   s.started = true;
+}
+
+void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVector& qN_dot0,
+                             const ControllerState& z0) {
+  Impl& s = *impl_;
+  if (z0.size() != s.controller_states) {
+    throw IntegratorOptionError("z0", "expected " + std::to_string(s.controller_states) + " controller states, got " +
+                                          std::to_string(z0.size()));
+  }
+  if (!z0.allFinite()) throw IntegratorOptionError("z0", "must be finite");
+  s.next_z0 = z0;
+  reset(t0, q0, qN_dot0);
 }
 
 void ForwardSimulator::setStopTime(double t_stop) {
   Impl& s = *impl_;
-  if (!s.started) throw IntegratorError("CVodeSetStopTime", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
-                                        "call reset() first");
-  check(CVodeSetStopTime(s.cvode.get(), t_stop), "CVodeSetStopTime", s.t);
+  if (!s.started) {
+    throw IntegratorError("CVodeSetStopTime", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
+                          "call reset() first");
+  }
+  if (!(t_stop >= s.t)) {
+    throw IntegratorOptionError("t_stop", "= " + formatDouble(t_stop) + " is before the current time " +
+                                              formatDouble(s.t));
+  }
+  s.user_stop = t_stop;
+  s.applyStopTime();
+}
+
+void ForwardSimulator::setBreakpoints(std::vector<double> breakpoints) {
+  for (const double b : breakpoints) {
+    if (!std::isfinite(b)) throw IntegratorOptionError("breakpoints", "= " + formatDouble(b) + " must be finite");
+  }
+  std::sort(breakpoints.begin(), breakpoints.end());
+  breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end()), breakpoints.end());
+  impl_->breakpoints = std::move(breakpoints);
 }
 
 SimulationSample ForwardSimulator::advance(double t_out) {
@@ -352,14 +496,25 @@ SimulationSample ForwardSimulator::advance(double t_out) {
     throw IntegratorOptionError("t_out", "= " + formatDouble(t_out) + " is before the current time " +
                                              formatDouble(s.t));
   }
-  if (t_out > s.t) {
-    sunrealtype t_reached = s.t;
-    const int flag = CVode(s.cvode.get(), t_out, s.x_vector.get(), &t_reached, CV_NORMAL);
-    if (flag < 0) s.fail(flag, t_reached, t_out);
-    // A stored failure with a success flag cannot happen (the RHS fails every
-    // call after one), but never drop one silently.
-    if (s.pending_exception || !s.rhs_failure.empty()) s.fail(CV_RHSFUNC_FAIL, t_reached, t_out);
-    s.t = t_out;
+  if (t_out > s.user_stop) {
+    throw IntegratorOptionError("t_out", "= " + formatDouble(t_out) + " is after the stop time " +
+                                             formatDouble(s.user_stop));
+  }
+  // Segment by segment: CVODE stops exactly at each breakpoint (its stop
+  // time) and restarts there.
+  for (;;) {
+    const double target = std::min(t_out, s.segment_end);
+    if (target > s.t) {
+      sunrealtype t_reached = s.t;
+      const int flag = CVode(s.cvode.get(), target, s.x_vector.get(), &t_reached, CV_NORMAL);
+      if (flag < 0) s.fail(flag, t_reached, t_out);
+      // A stored failure with a success flag cannot happen (the RHS fails
+      // every call after one), but never drop one silently.
+      if (s.pending_exception || !s.rhs_failure.empty()) s.fail(CV_RHSFUNC_FAIL, t_reached, t_out);
+      s.t = target;
+    }
+    if (s.t == s.segment_end && s.segment_end < s.user_stop) s.restartAtBreakpoint();
+    if (s.t >= t_out) break;
   }
   return s.sample();
 }
@@ -388,25 +543,13 @@ double ForwardSimulator::time() const { return impl_->t; }
 
 IntegratorStatistics ForwardSimulator::statistics() const {
   const Impl& s = *impl_;
-  IntegratorStatistics st;
-  if (!s.cvode) return st;
-  void* mem = s.cvode.get();
-  long nlinsetups = 0;
-  int qlast = 0, qcur = 0;
-  sunrealtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
-  check(CVodeGetIntegratorStats(mem, &st.steps, &st.rhs_evaluations, &nlinsetups, &st.error_test_failures,
-                                &qlast, &qcur, &hinused, &hlast, &hcur, &tcur),
-        "CVodeGetIntegratorStats");
-  check(CVodeGetNonlinSolvStats(mem, &st.nonlinear_iterations, &st.nonlinear_convergence_failures),
-        "CVodeGetNonlinSolvStats");
-  if (s.options.method == IntegrationMethod::kBdf) {
-    check(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
-    check(CVodeGetNumLinRhsEvals(mem, &st.rhs_evaluations_for_jacobian), "CVodeGetNumLinRhsEvals");
-    st.linear_solver_setups = nlinsetups;
+  if (!s.cvode) return IntegratorStatistics{};
+  IntegratorStatistics st = Impl::add(s.finished, s.counters());
+  // Right after a restart CVODE has taken no step yet: report the last one.
+  if (st.last_order == 0) {
+    st.last_order = s.finished.last_order;
+    st.last_step = s.finished.last_step;
   }
-  st.last_order = qlast;
-  st.last_step = hlast;
-  st.current_time = tcur;
   return st;
 }
 
@@ -416,8 +559,9 @@ const Parameters& ForwardSimulator::parameters() const { return impl_->p; }
 
 SimulationResult simulate(const Parameters& p, const TorqueFunction& torque, double t0, const Configuration& q0,
                           const WheelVector& qN_dot0, const std::vector<double>& times,
-                          const IntegratorOptions& options) {
+                          const IntegratorOptions& options, const std::vector<double>& breakpoints) {
   ForwardSimulator sim(p, torque, options);
+  sim.setBreakpoints(breakpoints);
   SimulationResult result;
   result.samples = sim.run(t0, q0, qN_dot0, times);
   result.statistics = sim.statistics();

@@ -284,7 +284,9 @@ TEST_CASE("a torque callable returning NaN raises IntegratorError with the flag 
     // The simulator stays usable after a reset.
     CHECK_THROWS_AS(sim.advance(3.0), IntegratorError);
     sim.reset(0.0, Configuration::Zero(), WheelVector::Zero());
+    sim.setStopTime(0.4);  // CVODE would otherwise step past 0.4 into the NaNs
     CHECK(sim.advance(0.4).t == 0.4);
+    CHECK_THROWS_AS(sim.advance(0.45), IntegratorOptionError);  // past the stop time
   }
   // NaN from the very first evaluation.
   const auto always_nan = [](double, const Configuration&, const WheelVector&) {
@@ -417,4 +419,52 @@ TEST_CASE("run() never evaluates the torques outside [t0, t_end] and reports sta
     CHECK(moved.time() == 4.0);
     CHECK(moved.current().q == samples.back().q);
   }
+}
+
+TEST_CASE("with breakpoints CVODE stops at each one and never steps across it", "[integrator][breakpoints]") {
+  Parameters p = Parameters::defaults();
+  p.f.setZero();  // only the torque's jumps are non-smooth
+  // A torque that jumps at t = 0.7 and t = 1.9: without breakpoints CVODE
+  // tries steps across each jump, fails them and retries before it.
+  std::vector<double> calls;
+  const auto torque = [&](double t, const Configuration&, const WheelVector&) {
+    calls.push_back(t);
+    const double level = t < 0.7 ? 0.4 : (t < 1.9 ? -0.2 : 0.1);
+    return WheelVector(level, 0.9 * level, 1.1 * level, level);
+  };
+  const auto crossings = [&](const std::vector<double>& breaks) {
+    // Evaluations before a breakpoint that follow one after it.
+    int back = 0;
+    for (const double b : breaks) {
+      bool passed = false;
+      for (const double t : calls) {
+        if (t > b) passed = true;
+        if (passed && t < b) ++back;
+      }
+    }
+    return back;
+  };
+  const std::vector<double> breaks{1.9, 0.7, 0.7};  // unsorted, duplicated: both fine
+  ForwardSimulator sim(p, torque);
+  sim.setBreakpoints(breaks);
+  const auto with = sim.run(0.0, Configuration::Zero(), WheelVector::Zero(), linspace(0.0, 3.0, 31));
+  const coopdyn::IntegratorStatistics st_with = sim.statistics();
+  CHECK(crossings({0.7, 1.9}) == 0);
+  calls.clear();
+  sim.setBreakpoints({});
+  const auto without = sim.run(0.0, Configuration::Zero(), WheelVector::Zero(), linspace(0.0, 3.0, 31));
+  const coopdyn::IntegratorStatistics st_without = sim.statistics();
+  CHECK(crossings({0.7, 1.9}) > 0);
+  std::printf("[breakpoints] with: %ld steps, %ld rhs, %ld error-test failures; without: %ld, %ld, %ld\n",
+              st_with.steps, st_with.rhs_evaluations, st_with.error_test_failures, st_without.steps,
+              st_without.rhs_evaluations, st_without.error_test_failures);
+  // Statistics add up over the restarts: each segment's own steps count.
+  CHECK(st_with.steps > 0);
+  CHECK(st_with.rhs_evaluations > st_with.steps);
+  // Both runs meet the tolerance, so they agree.
+  REQUIRE(with.size() == without.size());
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    CHECK((stateOf(with[i]) - stateOf(without[i])).cwiseAbs().maxCoeff() < 1e-7);
+  }
+  CHECK_THROWS_AS(sim.setBreakpoints({std::numeric_limits<double>::quiet_NaN()}), IntegratorOptionError);
 }
