@@ -11,6 +11,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -42,6 +43,7 @@ static_assert(std::is_same<sunrealtype, double>::value,
               "coopdyn wraps Eigen double storage: SUNDIALS must be built with double precision");
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInfinity = std::numeric_limits<double>::infinity();
 
 std::string formatDouble(double v) {
   std::ostringstream os;
@@ -172,8 +174,12 @@ struct ForwardSimulator::Impl {
   LinearSolverPtr linear_solver;
   NonlinearSolverPtr nonlinear_solver;
   CvodePtr cvode;
-  double t = 0.0;         // current output time
+  double t = 0.0;         // current output time; x holds the state there
   bool started = false;   // reset() has been called and no failure since
+  std::vector<double> breakpoints;  // sorted, distinct
+  double segment_end = kInfinity;   // the next breakpoint after the last (re)start
+  double user_stop = kInfinity;     // setStopTime(), until the next reset()
+  IntegratorStatistics finished;    // counters of the segments before the last restart
   // Filled by the right-hand side, which must not throw through CVODE.
   std::exception_ptr pending_exception;
   std::string rhs_failure;
@@ -262,6 +268,62 @@ struct ForwardSimulator::Impl {
   }
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
+
+  double nextBreakpoint(double after) const {
+    const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), after);
+    return it == breakpoints.end() ? kInfinity : *it;
+  }
+
+  // CVODE's stop time: the next breakpoint or the caller's stop time.
+  void applyStopTime() {
+    const double stop = std::min(segment_end, user_stop);
+    if (stop < kInfinity) check(CVodeSetStopTime(cvode.get(), stop), "CVodeSetStopTime", t);
+  }
+
+  // Restarts CVODE at the breakpoint t == segment_end from the state x.
+  void restartAtBreakpoint() {
+    finished = add(finished, counters());
+    check(CVodeReInit(cvode.get(), t, x_vector.get()), "CVodeReInit", t);
+    segment_end = nextBreakpoint(t);
+    applyStopTime();
+  }
+
+  // CVODE's counters since the last (re)start.
+  IntegratorStatistics counters() const {
+    IntegratorStatistics st;
+    void* mem = cvode.get();
+    long nlinsetups = 0;
+    int qlast = 0, qcur = 0;
+    sunrealtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
+    check(CVodeGetIntegratorStats(mem, &st.steps, &st.rhs_evaluations, &nlinsetups, &st.error_test_failures,
+                                  &qlast, &qcur, &hinused, &hlast, &hcur, &tcur),
+          "CVodeGetIntegratorStats");
+    check(CVodeGetNonlinSolvStats(mem, &st.nonlinear_iterations, &st.nonlinear_convergence_failures),
+          "CVodeGetNonlinSolvStats");
+    if (options.method == IntegrationMethod::kBdf) {
+      check(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
+      check(CVodeGetNumLinRhsEvals(mem, &st.rhs_evaluations_for_jacobian), "CVodeGetNumLinRhsEvals");
+      st.linear_solver_setups = nlinsetups;
+    }
+    st.last_order = qlast;
+    st.last_step = hlast;
+    st.current_time = tcur;
+    return st;
+  }
+
+  // Sums the counters; the last_* fields and the time come from b.
+  static IntegratorStatistics add(const IntegratorStatistics& a, const IntegratorStatistics& b) {
+    IntegratorStatistics s = b;
+    s.steps += a.steps;
+    s.rhs_evaluations += a.rhs_evaluations;
+    s.error_test_failures += a.error_test_failures;
+    s.nonlinear_iterations += a.nonlinear_iterations;
+    s.nonlinear_convergence_failures += a.nonlinear_convergence_failures;
+    s.jacobian_evaluations += a.jacobian_evaluations;
+    s.rhs_evaluations_for_jacobian += a.rhs_evaluations_for_jacobian;
+    s.linear_solver_setups += a.linear_solver_setups;
+    return s;
+  }
 
   // Turns a failed CVode call into the caller's exception or IntegratorError.
   [[noreturn]] void fail(int flag, double t_reached, double t_requested) {
@@ -381,7 +443,11 @@ void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVect
   s.x.segment(kStateSize, s.controller_states) = s.next_z0;
   s.next_z0.setZero();
   s.t = t0;
+  s.finished = IntegratorStatistics{};
+  s.user_stop = kInfinity;
   s.createSolver(t0);
+  s.segment_end = s.nextBreakpoint(t0);
+  s.applyStopTime();
   s.started = true;
 }
 
@@ -399,9 +465,25 @@ void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVect
 
 void ForwardSimulator::setStopTime(double t_stop) {
   Impl& s = *impl_;
-  if (!s.started) throw IntegratorError("CVodeSetStopTime", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
-                                        "call reset() first");
-  check(CVodeSetStopTime(s.cvode.get(), t_stop), "CVodeSetStopTime", s.t);
+  if (!s.started) {
+    throw IntegratorError("CVodeSetStopTime", CV_NO_MALLOC, cvodeFlagName(CV_NO_MALLOC), kNaN,
+                          "call reset() first");
+  }
+  if (!(t_stop >= s.t)) {
+    throw IntegratorOptionError("t_stop", "= " + formatDouble(t_stop) + " is before the current time " +
+                                              formatDouble(s.t));
+  }
+  s.user_stop = t_stop;
+  s.applyStopTime();
+}
+
+void ForwardSimulator::setBreakpoints(std::vector<double> breakpoints) {
+  for (const double b : breakpoints) {
+    if (!std::isfinite(b)) throw IntegratorOptionError("breakpoints", "= " + formatDouble(b) + " must be finite");
+  }
+  std::sort(breakpoints.begin(), breakpoints.end());
+  breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end()), breakpoints.end());
+  impl_->breakpoints = std::move(breakpoints);
 }
 
 SimulationSample ForwardSimulator::advance(double t_out) {
@@ -414,14 +496,25 @@ SimulationSample ForwardSimulator::advance(double t_out) {
     throw IntegratorOptionError("t_out", "= " + formatDouble(t_out) + " is before the current time " +
                                              formatDouble(s.t));
   }
-  if (t_out > s.t) {
-    sunrealtype t_reached = s.t;
-    const int flag = CVode(s.cvode.get(), t_out, s.x_vector.get(), &t_reached, CV_NORMAL);
-    if (flag < 0) s.fail(flag, t_reached, t_out);
-    // A stored failure with a success flag cannot happen (the RHS fails every
-    // call after one), but never drop one silently.
-    if (s.pending_exception || !s.rhs_failure.empty()) s.fail(CV_RHSFUNC_FAIL, t_reached, t_out);
-    s.t = t_out;
+  if (t_out > s.user_stop) {
+    throw IntegratorOptionError("t_out", "= " + formatDouble(t_out) + " is after the stop time " +
+                                             formatDouble(s.user_stop));
+  }
+  // Segment by segment: CVODE stops exactly at each breakpoint (its stop
+  // time) and restarts there.
+  for (;;) {
+    const double target = std::min(t_out, s.segment_end);
+    if (target > s.t) {
+      sunrealtype t_reached = s.t;
+      const int flag = CVode(s.cvode.get(), target, s.x_vector.get(), &t_reached, CV_NORMAL);
+      if (flag < 0) s.fail(flag, t_reached, t_out);
+      // A stored failure with a success flag cannot happen (the RHS fails
+      // every call after one), but never drop one silently.
+      if (s.pending_exception || !s.rhs_failure.empty()) s.fail(CV_RHSFUNC_FAIL, t_reached, t_out);
+      s.t = target;
+    }
+    if (s.t == s.segment_end && s.segment_end < s.user_stop) s.restartAtBreakpoint();
+    if (s.t >= t_out) break;
   }
   return s.sample();
 }
@@ -450,25 +543,13 @@ double ForwardSimulator::time() const { return impl_->t; }
 
 IntegratorStatistics ForwardSimulator::statistics() const {
   const Impl& s = *impl_;
-  IntegratorStatistics st;
-  if (!s.cvode) return st;
-  void* mem = s.cvode.get();
-  long nlinsetups = 0;
-  int qlast = 0, qcur = 0;
-  sunrealtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
-  check(CVodeGetIntegratorStats(mem, &st.steps, &st.rhs_evaluations, &nlinsetups, &st.error_test_failures,
-                                &qlast, &qcur, &hinused, &hlast, &hcur, &tcur),
-        "CVodeGetIntegratorStats");
-  check(CVodeGetNonlinSolvStats(mem, &st.nonlinear_iterations, &st.nonlinear_convergence_failures),
-        "CVodeGetNonlinSolvStats");
-  if (s.options.method == IntegrationMethod::kBdf) {
-    check(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
-    check(CVodeGetNumLinRhsEvals(mem, &st.rhs_evaluations_for_jacobian), "CVodeGetNumLinRhsEvals");
-    st.linear_solver_setups = nlinsetups;
+  if (!s.cvode) return IntegratorStatistics{};
+  IntegratorStatistics st = Impl::add(s.finished, s.counters());
+  // Right after a restart CVODE has taken no step yet: report the last one.
+  if (st.last_order == 0) {
+    st.last_order = s.finished.last_order;
+    st.last_step = s.finished.last_step;
   }
-  st.last_order = qlast;
-  st.last_step = hlast;
-  st.current_time = tcur;
   return st;
 }
 
@@ -478,8 +559,9 @@ const Parameters& ForwardSimulator::parameters() const { return impl_->p; }
 
 SimulationResult simulate(const Parameters& p, const TorqueFunction& torque, double t0, const Configuration& q0,
                           const WheelVector& qN_dot0, const std::vector<double>& times,
-                          const IntegratorOptions& options) {
+                          const IntegratorOptions& options, const std::vector<double>& breakpoints) {
   ForwardSimulator sim(p, torque, options);
+  sim.setBreakpoints(breakpoints);
   SimulationResult result;
   result.samples = sim.run(t0, q0, qN_dot0, times);
   result.statistics = sim.statistics();

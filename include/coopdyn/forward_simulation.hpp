@@ -78,14 +78,21 @@ enum class IntegrationMethod {
 constexpr double kDefaultResistanceWidth = 1e-2;
 
 /// Options of a ForwardSimulator. Defaults suit the default task (20 s, wheel
-/// speeds up to about 5 rad/s): a round trip far below 1e-6 m.
+/// speeds up to about 5 rad/s).
+///
+/// The tolerances are tight by default because an open-loop run amplifies
+/// every local error: the model has no restoring force on the robots' speed
+/// difference, and in the turns the speed errors grow about 30-fold per
+/// second. With breakpoints at the task's knots, the default task's
+/// inverse-dynamics torques reproduce its trajectory to about 2e-6 rad at
+/// 1e-10, 1e-7 rad at 1e-11 and 5e-9 rad at 1e-12, for some 4000 steps.
 struct IntegratorOptions {
   IntegrationMethod method = IntegrationMethod::kAdams;
   /// CVODE's relative tolerance (> 0), applied to every state component.
-  double relative_tolerance = 1e-10;
+  double relative_tolerance = 1e-12;
   /// CVODE's absolute tolerance (> 0), the same for every component (m, rad,
   /// rad/s and J: the state is well scaled for the default robot).
-  double absolute_tolerance = 1e-10;
+  double absolute_tolerance = 1e-12;
   /// Maximum number of internal steps between two output times (> 0),
   /// CVodeSetMaxNumSteps; reaching it raises IntegratorError CV_TOO_MUCH_WORK.
   long max_steps = 100000;
@@ -116,7 +123,8 @@ struct IntegratorOptions {
   double resistance_width = kDefaultResistanceWidth;
 };
 
-/// Run statistics of CVODE since the last reset(), cumulative.
+/// Run statistics of CVODE since the last reset(), summed over the restarts
+/// at breakpoints.
 struct IntegratorStatistics {
   long steps = 0;                           ///< internal steps taken
   long rhs_evaluations = 0;                 ///< right-hand-side calls (each calls the torque callable once)
@@ -212,8 +220,22 @@ class ForwardSimulator {
   std::vector<SimulationSample> run(double t0, const Configuration& q0, const WheelVector& qN_dot0,
                                     const std::vector<double>& times);
 
-  /// Forbids CVODE to step past t_stop (s) (CVodeSetStopTime).
+  /// Forbids CVODE to step past t_stop (s) (CVodeSetStopTime) until the
+  /// next reset(): the torques are never evaluated after it. Advancing past
+  /// it raises IntegratorOptionError.
   void setStopTime(double t_stop);
+
+  /// Times (s) at which the torques, or their first derivatives, jump: a
+  /// piecewise-defined schedule's knots (e.g. the task's profile
+  /// breakpoints, where the jerk and so the torque's slope jump). CVODE
+  /// stops exactly at each one and restarts there (CVodeReInit), so no step
+  /// straddles a kink; without this the error control still copes, but each
+  /// kink costs error-test failures and leaves an error far above the
+  /// tolerance, which an open-loop run then amplifies. (For a torque that
+  /// jumps, rather than kinks, the step ending at a breakpoint still sees the
+  /// value there, so CVODE shortens that step.) Kept across reset();
+  /// takes effect at the next reset(). Statistics add up over the restarts.
+  void setBreakpoints(std::vector<double> breakpoints);
 
   /// The sample at the current output time (the last one returned).
   SimulationSample current() const;
@@ -235,9 +257,11 @@ struct SimulationResult {
   IntegratorStatistics statistics;
 };
 
-/// Convenience: simulates from (t0, q0, q_N_dot0) and samples at times.
+/// Convenience: simulates from (t0, q0, q_N_dot0) and samples at times,
+/// restarting CVODE at breakpoints (see ForwardSimulator::setBreakpoints).
 SimulationResult simulate(const Parameters& p, const TorqueFunction& torque, double t0,
                           const Configuration& q0, const WheelVector& qN_dot0,
-                          const std::vector<double>& times, const IntegratorOptions& options = {});
+                          const std::vector<double>& times, const IntegratorOptions& options = {},
+                          const std::vector<double>& breakpoints = {});
 
 }  // namespace coopdyn
