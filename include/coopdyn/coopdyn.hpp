@@ -21,3 +21,6 @@
 #include "coopdyn/path.hpp"
 #include "coopdyn/formation_kinematics.hpp"
 #include "coopdyn/task.hpp"
+#include "coopdyn/regressor.hpp"
+#include "coopdyn/controllers.hpp"
+#include "coopdyn/linearization.hpp"
