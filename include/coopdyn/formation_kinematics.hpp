@@ -174,8 +174,9 @@ struct FormationStateT {
 };
 
 /// Inverse kinematics of a formation along a path: q(t), q_N_dot(t),
-/// q_N_ddot(t) at any t. Construction tabulates the quadratures (no
-/// allocation, no throw); call checkFormationTask() first for user input.
+/// q_N_ddot(t) at any t. Construction tabulates the quadratures (it
+/// allocates the knot tables, path.hpp); evaluate() neither allocates nor
+/// throws. Call checkFormationTask() first for user input.
 template <typename Scalar>
 class FormationKinematicsT {
  public:
@@ -184,7 +185,7 @@ class FormationKinematicsT {
         formation_(formation),
         path_(path),
         tandemDistance_(TandemSpeedT<Scalar>{path.speedProfile(), path.turnRateProfile(), p.l / Scalar(2)},
-                        path.breakpoints(), Scalar(0.5)) {
+                        path.breakpoints(), Scalar(0.05), path.horizon()) {
     const FormationStateT<Scalar> s0 = headings(Scalar(0));
     beta10_ = s0.q(kBeta1);
     beta20_ = s0.q(kBeta2);

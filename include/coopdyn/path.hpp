@@ -7,17 +7,22 @@
 /// theta(t) = theta_0 + int_0^t omega is exact (the closed-form integral of
 /// the piecewise polynomial omega, velocity_profile.hpp). x_M, y_M have no
 /// closed form; they come from a composite 6-point Gauss-Legendre quadrature
-/// over the pieces between the profiles' breakpoints. Inside a piece the
+/// over the pieces between the profiles' breakpoints (adaptively refined,
+/// see PiecewiseIntegralT). Inside a piece the
 /// integrand is analytic (polynomials inside cos/sin), so the rule converges
 /// fast; across a breakpoint it is only C2, which is why the quadrature never
-/// straddles one. The integral at every breakpoint is tabulated once, so an
-/// evaluation at any t integrates at most one piece.
+/// straddles one. The integral at every knot is tabulated once, so an
+/// evaluation at any t is one 6-point pass from the knot below t.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/StdVector>
 
 #include "coopdyn/velocity_profile.hpp"
 
@@ -92,38 +97,93 @@ Eigen::Matrix<Scalar, N, 1> gaussLegendre(const F& f, const Scalar& a, const Sca
   return sum * (h / Scalar(2));
 }
 
-/// int_0^t f for any t, with f smooth between the given breakpoints: the
-/// integral at each breakpoint is tabulated at construction, evaluation adds
-/// one Gauss-Legendre pass over the part of one piece. Fixed-size, no
-/// allocation. f: Scalar -> Matrix<Scalar, N, 1>, stored by value.
+/// int_0^t f for any t, with f smooth between the given breakpoints.
+///
+/// Construction tabulates the integral at knots: every breakpoint, then each
+/// piece cut into equal parts of at most knotStep, then each part halved
+/// until one 6-point Gauss-Legendre pass over it agrees with two over its
+/// halves to within a few rounding units (16 eps (1 + |integral|)) (this resolves integrands such as
+/// sqrt(v^2 + u^2) whose complex singularities come close to the real axis
+/// when v is small). Construction allocates (the knot table); evaluation
+/// adds one Gauss-Legendre pass from the knot below t and neither allocates
+/// nor throws. f: Scalar -> Matrix<Scalar, N, 1>, stored by value.
 template <typename Scalar, int N, typename F>
 class PiecewiseIntegralT {
  public:
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
-  /// @param maxStep the longest quadrature subinterval (s)
-  PiecewiseIntegralT(const F& f, const BreakpointsT<Scalar>& breaks, const Scalar& maxStep)
-      : f_(f), breaks_(breaks), maxStep_(maxStep) {
-    knots_[0] = Vector::Zero();
-    for (int i = 1; i < breaks_.count; ++i) {
-      knots_[i] = knots_[i - 1] + gaussLegendre<N>(f_, breaks_.t[i - 1], breaks_.t[i], maxStep_);
+  /// @param knotStep the longest distance between two knots (s)
+  /// @param horizon knots are tabulated up to max(horizon, last breakpoint) (s)
+  PiecewiseIntegralT(const F& f, const BreakpointsT<Scalar>& breaks, const Scalar& knotStep,
+                     const Scalar& horizon = Scalar(0))
+      : f_(f), breaks_(breaks), knotStep_(knotStep) {
+    times_.push_back(Scalar(0));
+    values_.push_back(Vector::Zero());
+    const int pieces = breaks_.count + (horizon > breaks_.t[breaks_.count - 1] ? 1 : 0);
+    for (int i = 1; i < pieces; ++i) {
+      const Scalar a = breaks_.t[i - 1], b = i < breaks_.count ? breaks_.t[i] : horizon;
+      const int n = std::max(1, static_cast<int>(std::ceil(scalarValue(Scalar((b - a) / knotStep)))));
+      for (int k = 0; k < n; ++k) {
+        const Scalar lo = a + (b - a) * Scalar(k) / Scalar(n);
+        const Scalar hi = k + 1 == n ? b : a + (b - a) * Scalar(k + 1) / Scalar(n);
+        refine(lo, hi, 0);
+      }
     }
   }
 
-  /// int_0^t f (N).
+  /// int_0^t f (N). Before 0 and after the last knot it integrates from 0,
+  /// or from the last knot, in passes of at most knotStep.
   Vector operator()(const Scalar& t) const {
-    const int i = t < Scalar(0) ? 0 : breaks_.piece(t);
-    return knots_[i] + gaussLegendre<N>(f_, breaks_.t[i], t, maxStep_);
+    if (!(t > Scalar(0))) return gaussLegendre<N>(f_, Scalar(0), t, knotStep_);
+    std::size_t lo = 0, hi = times_.size() - 1;  // last knot <= t
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi + 1) / 2;
+      if (times_[mid] <= t) lo = mid; else hi = mid - 1;
+    }
+    const Scalar step = lo + 1 == times_.size() ? knotStep_ : Scalar(1e300);
+    return values_[lo] + gaussLegendre<N>(f_, times_[lo], t, step);
   }
 
   const F& integrand() const { return f_; }
   const BreakpointsT<Scalar>& breakpoints() const { return breaks_; }
+  /// Number of tabulated knots.
+  std::size_t knots() const { return times_.size(); }
 
  private:
+  void refine(const Scalar& a, const Scalar& b, int depth) {
+    const Scalar inf(1e300);
+    const Scalar m = (a + b) / Scalar(2);
+    const Vector whole = gaussLegendre<N>(f_, a, b, inf);
+    const Vector left = gaussLegendre<N>(f_, a, m, inf);
+    const Vector right = gaussLegendre<N>(f_, m, b, inf);
+    const double err = scalarValue(Scalar((whole - left - right).cwiseAbs().maxCoeff()));
+    const double size = scalarValue(Scalar(values_.back().cwiseAbs().maxCoeff() + whole.cwiseAbs().maxCoeff()));
+    // A few units of rounding of the scalar type; the depth limit (parts of
+    // knotStep / 2^16) only matters for integrands that are not smooth.
+    const double tol = 16.0 * unitRoundoff() * (1.0 + size);
+    if (depth < 16 && err > tol) {
+      refine(a, m, depth + 1);
+      refine(m, b, depth + 1);
+      return;
+    }
+    values_.push_back(values_.back() + left + right);
+    times_.push_back(b);
+  }
+
+  // Machine epsilon of the scalar type (of double for autodiff scalars).
+  static double unitRoundoff() {
+    if constexpr (std::is_floating_point_v<Scalar>) {
+      return static_cast<double>(std::numeric_limits<Scalar>::epsilon());
+    } else {
+      return std::numeric_limits<double>::epsilon();
+    }
+  }
+
   F f_;
   BreakpointsT<Scalar> breaks_;
-  Scalar maxStep_;
-  std::array<Vector, kMaxBreakpoints> knots_{};
+  Scalar knotStep_;
+  std::vector<Scalar> times_;
+  std::vector<Vector, Eigen::aligned_allocator<Vector>> values_;
 };
 
 /// M's path at one time: position, heading and the profiles with their derivatives.
@@ -156,11 +216,16 @@ struct PathVelocityT {
 template <typename Scalar>
 class PathT {
  public:
-  /// @param maxStep the longest quadrature subinterval (s); the default 0.5 s
-  ///   keeps the position error far below 1e-9 m for tasks like the default.
+  /// Tabulates the quadrature (allocates; see PiecewiseIntegralT).
+  /// @param horizon the knots cover [0, max(horizon, end of the profiles)] (s)
+  /// @param knotStep the longest distance between quadrature knots (s); the
+  ///   default 0.05 s keeps the position error far below 1e-9 m.
   PathT(const VelocityProfileT<Scalar>& v, const VelocityProfileT<Scalar>& omega, const Scalar& x0,
-        const Scalar& y0, const Scalar& theta0, const Scalar& maxStep = Scalar(0.5))
-      : start_(x0, y0), position_(PathVelocityT<Scalar>{v, omega, theta0}, mergedBreakpoints(v, omega), maxStep) {}
+        const Scalar& y0, const Scalar& theta0, const Scalar& horizon = Scalar(0),
+        const Scalar& knotStep = Scalar(0.05))
+      : start_(x0, y0),
+        horizon_(horizon),
+        position_(PathVelocityT<Scalar>{v, omega, theta0}, mergedBreakpoints(v, omega), knotStep, horizon) {}
 
   /// theta(t) (rad), exact.
   Scalar heading(const Scalar& t) const { return position_.integrand().heading(t); }
@@ -174,9 +239,12 @@ class PathT {
   const VelocityProfileT<Scalar>& speedProfile() const { return position_.integrand().v; }
   const VelocityProfileT<Scalar>& turnRateProfile() const { return position_.integrand().omega; }
   const BreakpointsT<Scalar>& breakpoints() const { return position_.breakpoints(); }
+  /// The horizon given at construction (s).
+  const Scalar& horizon() const { return horizon_; }
 
  private:
   Eigen::Matrix<Scalar, 2, 1> start_;
+  Scalar horizon_;
   PiecewiseIntegralT<Scalar, 2, PathVelocityT<Scalar>> position_;
 };
 

@@ -108,7 +108,8 @@ class TrajectoryT {
   ///   dynamics (rad/s); 0, the default, is the exact sign.
   TrajectoryT(const ParametersT<Scalar>& p, const TaskT<Scalar>& task, const Scalar& width = Scalar(0))
       : task_(validated(p, task)),
-        kinematics_(p, task.formation, PathT<Scalar>(task.v, task.omega, task.x0, task.y0, task.theta0)),
+        kinematics_(p, task.formation,
+                    PathT<Scalar>(task.v, task.omega, task.x0, task.y0, task.theta0, task.duration)),
         width_(width) {
     checkFormationTask(task.formation, kinematics_.path());
   }

@@ -1,0 +1,108 @@
+// Dynamics along the task: torques, constraint forces, energy and power of
+// TrajectoryT checked against the generic formulation (D^T (M q_ddot + C q_dot),
+// eq. 3.8 and 3.13 with M, C, J) and finite differences; evaluation is
+// allocation-free.
+
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "coopdyn/coopdyn.hpp"
+#include "support/random_model.hpp"
+#include "support/tolerance.hpp"
+
+using namespace coopdyn;
+
+namespace {
+
+Task abreastTask() {
+  Task task = Task::defaultTask();
+  task.formation = Formation::kAbreast;
+  task.v = VelocityProfile(0.0);
+  task.v.add(3.0, 0.5).hold(5.0).add(3.0, 0.0).hold(2.0).add(3.0, -0.2).add(4.0, 0.0);
+  task.omega = VelocityProfile(0.0);
+  task.omega.hold(2.0).add(3.0, 0.5).add(4.0, -0.3).add(2.0, 0.0).add(2.0, 0.6).add(3.0, 0.0).hold(4.0);
+  task.duration = 20.0;
+  return task;
+}
+
+struct Generic {
+  Configuration q_dot, q_ddot, residual;  // residual = M q_ddot + C q_dot - Q(tau)
+  WheelVector tau;
+};
+
+// The reference: q_ddot = D q_N_ddot + D_dot q_N_dot, tau = D^T (M q_ddot + C q_dot) + N f sign.
+Generic generic(const Parameters& p, const TrajectoryPoint& pt) {
+  const FormationState& s = pt.state;
+  Generic g;
+  const KinematicMatrix D = kinematicMatrix(p, s.q);
+  g.q_dot = D * s.qN_dot;
+  g.q_ddot = D * s.qN_ddot + kinematicMatrixDerivative(p, s.q, s.qN_dot) * s.qN_dot;
+  const Configuration Mq = massMatrix(p, s.q) * g.q_ddot + coriolisMatrix(p, s.q, g.q_dot) * g.q_dot;
+  g.tau = D.transpose() * Mq + rollingResistanceTorque(p, s.qN_dot);
+  g.residual = Mq - generalizedForces(p, s.qN_dot, pt.tau);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("task torques equal the generic D^T (M q_ddot + C q_dot) plus rolling resistance", "[dynamics]") {
+  coopdyn_test::RandomModel rnd;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Parameters p = trial == 0 ? Parameters::defaults() : rnd.parameters();
+    for (const Task& task : {Task::defaultTask(), abreastTask()}) {
+      const Trajectory tr(p, task);
+      for (double t = 0.0; t <= 20.0; t += 0.0731) {
+        const TrajectoryPoint pt = tr.evaluate(t);
+        const Generic g = generic(p, pt);
+        CHECK(coopdyn_test::relativeError(pt.tau, g.tau, 1e-3) < 1e-11);
+        CHECK(coopdyn_test::relativeError(pt.q_dot, g.q_dot, 1e-3) < 1e-14);
+        CHECK((tr.torques(t) - pt.tau).cwiseAbs().maxCoeff() == 0.0);
+      }
+    }
+  }
+}
+
+TEST_CASE("task lambda satisfies all nine equations M q_ddot + C q_dot = Q + J^T lambda", "[dynamics]") {
+  const Parameters p = Parameters::defaults();
+  for (const Task& task : {Task::defaultTask(), abreastTask()}) {
+    const Trajectory tr(p, task);
+    for (double t = 0.0; t <= 20.0; t += 0.0731) {
+      const TrajectoryPoint pt = tr.evaluate(t);
+      const Generic g = generic(p, pt);
+      const Configuration jl = constraintJacobian(p, pt.state.q).transpose() * pt.lambda;
+      CHECK((g.residual - jl).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + g.residual.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus rolling resistance", "[dynamics]") {
+  const Parameters p = Parameters::defaults();
+  for (const Task& task : {Task::defaultTask(), abreastTask()}) {
+    const Trajectory tr(p, task);
+    const double h = 1e-5;
+    for (double t = 0.011; t < 20.0; t += 0.0731) {
+      const TrajectoryPoint pt = tr.evaluate(t);
+      const double E = kineticEnergy(p, pt.state.q, pt.q_dot);
+      CHECK(std::abs(pt.energy - E) < 1e-13 * (1.0 + E));
+      CHECK(std::abs(pt.power - pt.tau.dot(pt.state.qN_dot)) < 1e-12);
+      const double dE = (tr.evaluate(t + h).energy - tr.evaluate(t - h).energy) / (2 * h);
+      const double net = pt.power + resistancePower(p, pt.state.qN_dot);
+      CHECK(std::abs(dE - net) < 1e-7 * (1.0 + std::abs(net)));
+    }
+  }
+}
+
+TEST_CASE("evaluating the task allocates nothing", "[dynamics]") {
+  const Trajectory tr(Parameters::defaults(), Task::defaultTask());
+  double sum = 0;
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (double t = 0.0; t <= 20.0; t += 0.5) {
+    const TrajectoryPoint pt = tr.evaluate(t);
+    sum += pt.tau.sum() + pt.lambda.sum() + pt.energy + tr.torques(t).sum();
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(std::isfinite(sum));
+}
