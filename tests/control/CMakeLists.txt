@@ -11,3 +11,12 @@ coopdyn_add_test(test_control_allocation SOURCES
 coopdyn_add_test(test_closed_loop SOURCES
   test_closed_loop.cpp
   LIBRARIES coopdyn::integrator)
+
+# `coopdyn track` end to end: the default run (adaptive Slotine-Li) at a low
+# output rate, and the header of its CSV.
+if(TARGET coopdyn_app)
+  add_test(NAME "coopdyn track: default run meets 1e-3 rad"
+           COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:coopdyn_app> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/track_default.csv
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_track_cli.cmake)
+  set_tests_properties("coopdyn track: default run meets 1e-3 rad" PROPERTIES TIMEOUT 300 LABELS cli)
+endif()

@@ -1,0 +1,2 @@
+# `coopdyn track` runs controllers against the compiled SUNDIALS integrator.
+target_link_libraries(coopdyn_app PRIVATE coopdyn::integrator)
