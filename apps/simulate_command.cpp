@@ -1,0 +1,363 @@
+// `coopdyn simulate`: forward dynamics of the configured task with SUNDIALS
+// CVODE (coopdyn::ForwardSimulator). From the task's initial state, the
+// formation is driven open loop by wheel torques that are either
+//   - the task's analytic inverse dynamics (eq. 4.4), evaluated at every
+//     right-hand-side call: no sampling error (the default), or
+//   - read from a CSV written by `coopdyn inverse` (--torques FILE) and
+//     interpolated between its samples (--interpolation hermite|linear).
+// Writes one CSV row per sample at --rate: the state columns of `coopdyn
+// inverse` (t .. ddalpha_22), then the torques applied and E; prints the run
+// statistics and the deviation from the task's own trajectory.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli_options.hpp"
+#include "commands.hpp"
+#include "coopdyn/forward_simulation.hpp"
+#include "coopdyn/task.hpp"
+#include "csv_writer.hpp"
+
+namespace coopdyn::cli {
+
+namespace {
+
+/// A torque file cannot be read or does not fit the task. The message names
+/// the file, the line and the problem.
+class TorqueFileError : public coopdyn::Error {
+ public:
+  using coopdyn::Error::Error;
+};
+
+const char* const kTorqueColumns[kNumWheels] = {"tau_11", "tau_21", "tau_12", "tau_22"};
+
+/// Wheel torques sampled at increasing times, interpolated between samples.
+///
+/// hermite (the default): piecewise cubic Hermite, C1, with the slope at each
+/// sample the derivative of the parabola through it and its two neighbours
+/// (one-sided parabola at the two ends), so quadratics are reproduced exactly
+/// and the error is O(h^3) for a smooth schedule of step h; no slope limiting
+/// (torques are not required to be monotone). At a sample that is one of the
+/// task's knots, where the torque's slope jumps, each side gets its own
+/// one-sided slope, so the kink is kept instead of smeared over two
+/// intervals (an O(h^2) error). linear: piecewise linear, C0, error O(h^2),
+/// and a kink at every sample that CVODE pays for in steps. Outside the
+/// samples the end values are held (the simulator's stop time keeps it from
+/// asking).
+class TorqueSchedule {
+ public:
+  enum class Scheme { kLinear, kHermite };
+
+  TorqueSchedule(std::vector<double> t, std::vector<WheelVector> tau, Scheme scheme,
+                 const std::vector<double>& knots)
+      : t_(std::move(t)),
+        tau_(std::move(tau)),
+        left_(tau_.size(), WheelVector::Zero()),
+        right_(tau_.size(), WheelVector::Zero()),
+        scheme_(scheme) {
+    const std::size_t n = t_.size();
+    if (scheme_ != Scheme::kHermite || n < 2) return;
+    if (n == 2) {
+      left_[0] = right_[0] = left_[1] = right_[1] = secant(0);
+      return;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
+      left_[i] = right_[i] = (h1 * secant(i - 1) + h0 * secant(i)) / (h0 + h1);
+    }
+    left_[0] = right_[0] = forwardSlope(0);
+    left_[n - 1] = right_[n - 1] = backwardSlope(n - 1);
+    for (const double knot : knots) {
+      const auto it = std::lower_bound(t_.begin(), t_.end(), knot - 1e-9 * std::max(1.0, std::abs(knot)));
+      if (it == t_.end() || std::abs(*it - knot) > 1e-9 * std::max(1.0, std::abs(knot))) continue;
+      const std::size_t i = static_cast<std::size_t>(it - t_.begin());
+      if (i >= 2) left_[i] = backwardSlope(i);
+      if (i + 2 < n) right_[i] = forwardSlope(i);
+    }
+  }
+
+  WheelVector operator()(double t) const {
+    if (t <= t_.front()) return tau_.front();
+    if (t >= t_.back()) return tau_.back();
+    const std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+    const double h = t_[i + 1] - t_[i];
+    const double s = (t - t_[i]) / h;
+    if (scheme_ == Scheme::kLinear) return (1 - s) * tau_[i] + s * tau_[i + 1];
+    const double s2 = s * s, s3 = s2 * s;
+    return (2 * s3 - 3 * s2 + 1) * tau_[i] + (s3 - 2 * s2 + s) * h * right_[i] + (3 * s2 - 2 * s3) * tau_[i + 1] +
+           (s3 - s2) * h * left_[i + 1];
+  }
+
+  double front() const { return t_.front(); }
+  double back() const { return t_.back(); }
+  std::size_t size() const { return t_.size(); }
+
+ private:
+  WheelVector secant(std::size_t i) const { return (tau_[i + 1] - tau_[i]) / (t_[i + 1] - t_[i]); }
+  // Slope at t_i of the parabola through samples i, i+1, i+2.
+  WheelVector forwardSlope(std::size_t i) const {
+    const double a0 = t_[i + 1] - t_[i], a1 = t_[i + 2] - t_[i + 1];
+    return ((2 * a0 + a1) * secant(i) - a0 * secant(i + 1)) / (a0 + a1);
+  }
+  // Slope at t_i of the parabola through samples i-2, i-1, i.
+  WheelVector backwardSlope(std::size_t i) const {
+    const double b0 = t_[i] - t_[i - 1], b1 = t_[i - 1] - t_[i - 2];
+    return ((2 * b0 + b1) * secant(i - 1) - b0 * secant(i - 2)) / (b0 + b1);
+  }
+
+  std::vector<double> t_;
+  std::vector<WheelVector> tau_;
+  std::vector<WheelVector> left_, right_;  // slopes used on the interval ending / starting at each sample
+  Scheme scheme_;
+};
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+/// Reads the columns t and tau_11 .. tau_22 (by name, any order, other
+/// columns ignored) of a CSV such as `coopdyn inverse` writes.
+TorqueSchedule readTorqueFile(const std::string& path, TorqueSchedule::Scheme scheme,
+                              const std::vector<double>& knots) {
+  std::ifstream in(path);
+  if (!in) throw TorqueFileError("torque file " + path + ": cannot be opened");
+  const auto fail = [&](long line, const std::string& problem) -> TorqueFileError {
+    return TorqueFileError("torque file " + path + ", line " + std::to_string(line) + ": " + problem);
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw fail(1, "empty, expected a header row");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = splitCsvLine(line);
+  const auto column = [&](const std::string& name) -> std::size_t {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw fail(1, "no column \"" + name + "\" in the header");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t it = column("t");
+  std::size_t itau[kNumWheels];
+  for (int i = 0; i < kNumWheels; ++i) itau[i] = column(kTorqueColumns[i]);
+
+  std::vector<double> times;
+  std::vector<WheelVector> torques;
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = splitCsvLine(line);
+    if (fields.size() != header.size()) {
+      throw fail(number, std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
+    }
+    const auto value = [&](std::size_t k) {
+      const char* begin = fields[k].c_str();
+      char* end = nullptr;
+      const double x = std::strtod(begin, &end);
+      if (end == begin || *end != '\0' || !std::isfinite(x)) {
+        throw fail(number, "column \"" + header[k] + "\": \"" + fields[k] + "\" is not a finite number");
+      }
+      return x;
+    };
+    const double t = value(it);
+    if (!times.empty() && !(t > times.back())) {
+      throw fail(number, "t = " + formatDouble(t) + " does not increase (previous " + formatDouble(times.back()) + ")");
+    }
+    WheelVector tau;
+    for (int i = 0; i < kNumWheels; ++i) tau(i) = value(itau[i]);
+    times.push_back(t);
+    torques.push_back(tau);
+  }
+  if (times.size() < 2) throw fail(number, "fewer than two samples");
+  return TorqueSchedule(std::move(times), std::move(torques), scheme, knots);
+}
+
+struct SimulateOptions {
+  ParameterOptions params;
+  TaskOptions task;
+  ConfigFileOptions config;
+  std::string out = "simulate.csv";
+  std::string torques;  // empty: the task's analytic inverse dynamics
+  std::string interpolation = "hermite";
+  std::string method = "adams";
+  IntegratorOptions integrator;
+  bool quiet = false;
+};
+
+/// The state columns of `coopdyn inverse` (t .. ddalpha_22), then the torques and E.
+std::vector<std::string> simulateColumns() {
+  return {"t",         "x_M",       "y_M",        "phi",        "beta_1",     "alpha_11",   "alpha_21",
+          "beta_2",    "alpha_12",  "alpha_22",   "dalpha_11",  "dalpha_21",  "dalpha_12",  "dalpha_22",
+          "ddalpha_11", "ddalpha_21", "ddalpha_12", "ddalpha_22", "tau_11",     "tau_21",     "tau_12",
+          "tau_22",    "E"};
+}
+
+void runSimulate(const SimulateOptions& o) {
+  const Parameters p = o.params.resolve();
+  const Task task = o.task.resolve();
+  const double rate = o.task.rate();
+  IntegratorOptions options = o.integrator;
+  options.method = o.method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
+  // The analytic torques use the integrator's resistance law, so that they
+  // reproduce the task exactly (up to the integration error).
+  const Trajectory trajectory(p, task, options.resistance_width);
+  const long n = trajectory.sampleCount(rate);
+  const double duration = task.duration;
+
+  // CVODE restarts at the profiles' knots, where the torques' slope jumps.
+  const Breakpoints& knots = trajectory.path().breakpoints();
+  const std::vector<double> breakpoints(knots.t.begin(), knots.t.begin() + knots.count);
+
+  TorqueFunction torque;
+  std::string source;
+  if (o.torques.empty()) {
+    torque = [&trajectory](double t, const Configuration&, const WheelVector&) { return trajectory.torques(t); };
+    source = "the task's analytic inverse dynamics";
+  } else {
+    const auto scheme =
+        o.interpolation == "linear" ? TorqueSchedule::Scheme::kLinear : TorqueSchedule::Scheme::kHermite;
+    auto schedule = std::make_shared<const TorqueSchedule>(readTorqueFile(o.torques, scheme, breakpoints));
+    const double slack = 1e-9 * std::max(1.0, duration);
+    if (schedule->front() > slack || schedule->back() < duration - slack) {
+      throw TorqueFileError("torque file " + o.torques + " covers [" + formatDouble(schedule->front()) + ", " +
+                            formatDouble(schedule->back()) + "] s, the task runs [0, " + formatDouble(duration) +
+                            "] s");
+    }
+    torque = [schedule](double t, const Configuration&, const WheelVector&) { return (*schedule)(t); };
+    source = o.torques + " (" + std::to_string(schedule->size()) + " samples, " + o.interpolation + ")";
+  }
+
+  std::vector<double> times(static_cast<std::size_t>(n));
+  for (long k = 0; k < n; ++k) times[static_cast<std::size_t>(k)] = static_cast<double>(k) / rate;
+
+  const FormationState start = trajectory.kinematics(0.0);
+  ForwardSimulator simulator(p, torque, options);
+  simulator.setBreakpoints(breakpoints);
+  simulator.reset(0.0, start.q, start.qN_dot);
+  simulator.setStopTime(times.back());
+
+  CsvWriter csv(o.out, simulateColumns());
+  double position = 0.0, angle = 0.0, speed = 0.0;
+  const auto begin = std::chrono::steady_clock::now();
+  for (const double t : times) {
+    const SimulationSample s = simulator.advance(t);
+    csv.add(t);
+    for (int i = 0; i < kNumCoordinates; ++i) csv.add(s.q(i));
+    for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_dot(i));
+    for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_ddot(i));
+    for (int i = 0; i < kNumWheels; ++i) csv.add(s.tau(i));
+    csv.add(s.energy);
+    csv.endRow();
+    const FormationState ref = trajectory.kinematics(t);
+    const Configuration e = s.q - ref.q;
+    position = std::max({position, std::abs(e(kXM)), std::abs(e(kYM))});
+    angle = std::max(angle, e.tail<7>().cwiseAbs().maxCoeff());
+    speed = std::max(speed, (s.qN_dot - ref.qN_dot).cwiseAbs().maxCoeff());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  const IntegratorStatistics st = simulator.statistics();
+
+  if (o.config.saveRequested()) {
+    ConfigWriter config;
+    config.comment("coopdyn simulate: the complete effective configuration (SI units).");
+    config.comment("Run again with: coopdyn simulate --config <this file> --out <file.csv>");
+    ParameterOptions::save(config, p);
+    TaskOptions::save(config, task, rate);
+    if (!o.torques.empty()) config.set("torques", o.torques);
+    config.set("interpolation", o.interpolation);
+    config.set("method", o.method);
+    config.set("rtol", options.relative_tolerance);
+    config.set("atol", options.absolute_tolerance);
+    config.set("max_steps", static_cast<double>(options.max_steps));
+    config.set("max_step", options.max_step);
+    config.set("initial_step", options.initial_step);
+    config.set("resistance_width", options.resistance_width);
+    config.write(o.config.savePath());
+  }
+  csv.commit();
+
+  if (!o.quiet) {
+    std::printf("coopdyn simulate: %ld samples over [0, %g] s to %s; torques: %s\n", n, duration, o.out.c_str(),
+                source.c_str());
+    std::printf("  CVODE %s, rtol %g, atol %g, resistance width %g rad/s: %ld steps, %ld rhs calls, "
+                "%ld error-test failures, %.3f s\n",
+                o.method.c_str(), options.relative_tolerance, options.absolute_tolerance, options.resistance_width,
+                st.steps, st.rhs_evaluations + st.rhs_evaluations_for_jacobian, st.error_test_failures, seconds);
+    std::printf("  deviation from the task's trajectory: %.3g m (x_M, y_M), %.3g rad (angles), %.3g rad/s "
+                "(wheel speeds)\n",
+                position, angle, speed);
+  }
+}
+
+void addSimulateCommand(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand(
+      "simulate",
+      "forward dynamics (SUNDIALS CVODE) from the task's initial state, driven open loop by the task's "
+      "analytic inverse-dynamics torques or by a torque CSV from `coopdyn inverse`; writes CSV. "
+      "No options: the default task, which it reproduces (the round trip).");
+  auto o = std::make_shared<SimulateOptions>();
+  o->params.add(*sub);
+  o->task.add(*sub);
+  o->config.add(*sub);
+  sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
+  const char* group = "Simulation";
+  sub->add_option("--torques", o->torques,
+                  "torque CSV (columns t, tau_11, tau_21, tau_12, tau_22, e.g. from `coopdyn inverse`); "
+                  "default: the task's analytic inverse dynamics, evaluated at every step")
+      ->group(group);
+  sub->add_option("--interpolation", o->interpolation,
+                  "between the torque file's samples: hermite (C1 cubic, slopes from the parabola through "
+                  "three samples, O(h^3)) or linear (O(h^2))")
+      ->check(CLI::IsMember({"hermite", "linear"}))
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--method", o->method, "adams (non-stiff, fixed-point iteration) or bdf (dense Newton)")
+      ->check(CLI::IsMember({"adams", "bdf"}))
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--rtol", o->integrator.relative_tolerance, "CVODE relative tolerance")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--atol", o->integrator.absolute_tolerance, "CVODE absolute tolerance")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--max_steps", o->integrator.max_steps, "maximum CVODE steps between two output samples")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--max_step", o->integrator.max_step, "largest step size (s), 0 = no limit")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--initial_step", o->integrator.initial_step, "first step size (s), 0 = CVODE's estimate")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_option("--resistance_width", o->integrator.resistance_width,
+                  "rolling-resistance regularisation sign(w) ~ tanh(w / width) (rad/s), 0 = exact sign; "
+                  "the analytic torques use the same law. Torques from `coopdyn inverse` are for the exact "
+                  "sign, which no ODE can follow from rest (stiction): near rest the two laws differ by up "
+                  "to N f, and an open-loop run amplifies that. Torques for this law: the tau columns of "
+                  "`coopdyn simulate`'s own CSV")
+      ->capture_default_str()
+      ->group(group);
+  sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group(group);
+  sub->callback([o] { runSimulate(*o); });
+}
+
+const bool kRegistered = registerCommand("simulate", &addSimulateCommand);
+
+}  // namespace
+
+}  // namespace coopdyn::cli
