@@ -1,0 +1,324 @@
+// End-to-end runs of `coopdyn inverse`: the CSV's columns, its torques
+// recomputed from its own state columns by the library, finite differences of
+// its angle and velocity columns, the config round trip, and every bad input
+// (one-line error, non-zero exit, no CSV left behind).
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coopdyn/coopdyn.hpp"
+
+using namespace coopdyn;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh, empty working directory per test case (ctest may run them in parallel).
+fs::path workDir(const std::string& name) {
+  const fs::path dir = fs::path(COOPDYN_CLI_WORKDIR) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// Runs `coopdyn <args>` in dir, capturing stdout, stderr and the exit code.
+Run run(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" COOPDYN_EXE "' " + args + " > stdout.txt 2> stderr.txt";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout.txt");
+  r.err = slurp(dir / "stderr.txt");
+  fs::remove(dir / "stdout.txt");
+  fs::remove(dir / "stderr.txt");
+  return r;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    REQUIRE(it != header.end());
+    return static_cast<int>(it - header.begin());
+  }
+  double at(std::size_t row, const std::string& name) const { return rows[row][col(name)]; }
+};
+
+Csv readCsv(const fs::path& p) {
+  std::ifstream in(p);
+  REQUIRE(in.good());
+  Csv csv;
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) csv.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    row.reserve(csv.header.size());
+    const char* s = line.c_str();
+    char* end = nullptr;
+    for (;;) {
+      row.push_back(std::strtod(s, &end));
+      REQUIRE(end != s);
+      if (*end != ',') break;
+      s = end + 1;
+    }
+    REQUIRE(row.size() == csv.header.size());
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const char* const kState[] = {"x_M", "y_M", "phi", "beta_1", "alpha_11", "alpha_21", "beta_2", "alpha_12", "alpha_22"};
+const char* const kWheels[] = {"11", "21", "12", "22"};
+
+// The library's torques, lambda and E from the CSV's own state columns.
+void checkDynamicsFromState(const Csv& csv, const Parameters& p) {
+  double worstTau = 0, worstLambda = 0, worstE = 0;
+  for (std::size_t k = 0; k < csv.rows.size(); k += 3) {
+    Configuration q;
+    WheelVector qd, qdd, tau;
+    ConstraintVector lambda;
+    for (int i = 0; i < 9; ++i) q(i) = csv.at(k, kState[i]);
+    for (int i = 0; i < 4; ++i) {
+      qd(i) = csv.at(k, std::string("dalpha_") + kWheels[i]);
+      qdd(i) = csv.at(k, std::string("ddalpha_") + kWheels[i]);
+      tau(i) = csv.at(k, std::string("tau_") + kWheels[i]);
+    }
+    for (int i = 0; i < 5; ++i) lambda(i) = csv.at(k, "lambda_" + std::to_string(i + 1));
+    const WheelVector ref = inverseDynamics(p, q, qd, qdd);
+    const ConstraintVector lref = constraintForces(p, q, qd, qdd, ref);
+    worstTau = std::max(worstTau, (tau - ref).cwiseAbs().maxCoeff() / (1e-3 + ref.cwiseAbs().maxCoeff()));
+    worstLambda =
+        std::max(worstLambda, (lambda - lref).cwiseAbs().maxCoeff() / (1e-3 + lref.cwiseAbs().maxCoeff()));
+    const double E = kineticEnergy(p, q, generalizedVelocity(p, q, qd));
+    worstE = std::max(worstE, std::abs(csv.at(k, "E") - E) / (1e-3 + E));
+    const double P = csv.at(k, "P");
+    REQUIRE(std::abs(P - tau.dot(qd)) <= 1e-12 * (1.0 + std::abs(P)));
+  }
+  CHECK(worstTau < 1e-12);
+  CHECK(worstLambda < 1e-11);
+  CHECK(worstE < 1e-13);
+}
+
+// Central differences of the angle columns against the velocity columns,
+// of the velocity columns against the accelerations, and of the pose columns
+// against the model's q_dot = D(q) q_N_dot.
+//
+// Truncation error h^2/6 |third derivative| (the wheels' jerk and snap stay
+// below ~50 rad/s^3 and ~500 rad/s^4 in these tasks). At the profiles'
+// breakpoints the wheel jerk jumps (the tandem's wheel accelerations contain
+// omega_ddot, whose rate jumps where a smoothstep starts: C2 profiles give
+// continuous accelerations, not smooth ones), so there the central
+// difference of the velocity is only O(h): h |jump| / 4 <= h 50 / 4.
+void checkFiniteDifferences(const Csv& csv, const Parameters& p, double rate, const std::vector<double>& breaks) {
+  const double h = 1.0 / rate;
+  const double tolV = h * h / 6 * 50 * 2, tolA = h * h / 6 * 500 * 2, tolKink = h * 50 / 4;
+  double worstV = 0, worstA = 0, worstKink = 0, worstPose = 0;
+  for (std::size_t k = 1; k + 1 < csv.rows.size(); ++k) {
+    const double t = csv.rows[k][0];
+    const bool nearBreak =
+        std::any_of(breaks.begin(), breaks.end(), [&](double b) { return std::abs(t - b) < 1.5 * h; });
+    for (const char* w : kWheels) {
+      const std::string a = std::string("alpha_") + w, da = "d" + a, dda = "dd" + a;
+      worstV = std::max(worstV, std::abs((csv.at(k + 1, a) - csv.at(k - 1, a)) / (2 * h) - csv.at(k, da)));
+      const double errA = std::abs((csv.at(k + 1, da) - csv.at(k - 1, da)) / (2 * h) - csv.at(k, dda));
+      (nearBreak ? worstKink : worstA) = std::max(nearBreak ? worstKink : worstA, errA);
+    }
+    Configuration q, fd;
+    WheelVector qd;
+    for (int i = 0; i < 9; ++i) {
+      q(i) = csv.at(k, kState[i]);
+      fd(i) = (csv.at(k + 1, kState[i]) - csv.at(k - 1, kState[i])) / (2 * h);
+    }
+    for (int i = 0; i < 4; ++i) qd(i) = csv.at(k, std::string("dalpha_") + kWheels[i]);
+    worstPose = std::max(worstPose, (fd - generalizedVelocity(p, q, qd)).cwiseAbs().maxCoeff());
+  }
+  CHECK(worstV < tolV);
+  CHECK(worstA < tolA);
+  CHECK(worstKink < tolKink);
+  CHECK(worstPose < tolV);
+}
+
+const std::string kCustom =
+    "--formation abreast --m0 12 --m1 7.5 --l 1.2 --r 0.1 --l1 0.2 --l2 -0.03 --Iz11 0.003 --f_21 0.003 "
+    "--N_12 50 --v_segments 2,0.3,4,0.3,2,0 --omega_segments 1,0,2,0.5,2,-0.4,2,0,1,0 --rate 250 "
+    "--theta0 0.5 --x0 -1";
+
+Parameters customParameters() {
+  Parameters p = Parameters::defaults();
+  p.m0 = 12;
+  p.m1 = 7.5;
+  p.l = 1.2;
+  p.r = 0.1;
+  p.l1 = 0.2;
+  p.l2 = -0.03;
+  p.Iz11 = 0.003;
+  p.f(kWheel21) = 0.003;
+  p.setStaticWheelLoads();
+  p.N(kWheel12) = 50;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("coopdyn inverse without arguments writes the default task with the documented columns", "[cli]") {
+  const fs::path dir = workDir("default");
+  const Run r = run(dir, "inverse");
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(entries(dir) == std::vector<std::string>{"inverse.csv"});
+  const Csv csv = readCsv(dir / "inverse.csv");
+  const std::vector<std::string> first = {
+      "t",          "x_M",        "y_M",        "phi",        "beta_1",     "alpha_11",  "alpha_21",  "beta_2",
+      "alpha_12",   "alpha_22",   "dalpha_11",  "dalpha_21",  "dalpha_12",  "dalpha_22", "ddalpha_11",
+      "ddalpha_21", "ddalpha_12", "ddalpha_22", "tau_11",     "tau_21",     "tau_12",    "tau_22",
+      "v",          "omega",      "lambda_1",   "lambda_2",   "lambda_3",   "lambda_4",  "lambda_5",  "E"};
+  REQUIRE(csv.header.size() >= first.size());
+  CHECK(std::vector<std::string>(csv.header.begin(), csv.header.begin() + first.size()) == first);
+  REQUIRE(csv.rows.size() == 20001);
+  for (std::size_t k = 0; k < csv.rows.size(); ++k) REQUIRE(csv.rows[k][0] == static_cast<double>(k) / 1000.0);
+  // The embedded default task: from rest to 0.4 m/s and back to rest, an S turn.
+  CHECK(csv.at(0, "v") == 0.0);
+  CHECK(csv.at(20000, "v") == 0.0);
+  double vmax = 0;
+  for (const auto& row : csv.rows) vmax = std::max(vmax, row[csv.col("v")]);
+  CHECK(vmax == Approx(0.4).epsilon(1e-12));
+  CHECK(std::abs(csv.at(9500, "phi") - M_PI / 2) < 1e-12);
+  CHECK(std::abs(csv.at(20000, "phi")) < 1e-12);
+}
+
+TEST_CASE("the CSV's torques recomputed from its own state columns agree with the library", "[cli]") {
+  SECTION("default task") {
+    const fs::path dir = workDir("recompute_default");
+    REQUIRE(run(dir, "inverse --out a.csv").code == 0);
+    checkDynamicsFromState(readCsv(dir / "a.csv"), Parameters::defaults());
+  }
+  SECTION("every parameter option is used") {
+    const fs::path dir = workDir("recompute_custom");
+    REQUIRE(run(dir, "inverse " + kCustom + " --out b.csv").code == 0);
+    const Csv csv = readCsv(dir / "b.csv");
+    CHECK(csv.rows.size() == 8 * 250 + 1);
+    CHECK(csv.at(0, "x_M") == -1.0);
+    checkDynamicsFromState(csv, customParameters());
+  }
+}
+
+TEST_CASE("the CSV's velocity columns are the rates of its angle columns, accelerations of velocities", "[cli]") {
+  SECTION("default task at 1 kHz") {
+    const fs::path dir = workDir("fd_default");
+    REQUIRE(run(dir, "inverse --out a.csv").code == 0);
+    checkFiniteDifferences(readCsv(dir / "a.csv"), Parameters::defaults(), 1000.0,
+                           {3, 5, 6.5, 8.5, 10.5, 12.5, 14, 16, 17});
+  }
+  SECTION("abreast task with custom parameters at 250 Hz") {
+    const fs::path dir = workDir("fd_custom");
+    REQUIRE(run(dir, "inverse " + kCustom + " --out b.csv").code == 0);
+    checkFiniteDifferences(readCsv(dir / "b.csv"), customParameters(), 250.0, {1, 2, 3, 5, 6, 7, 8});
+  }
+}
+
+TEST_CASE("a run from --save-config reproduces the CSV byte for byte", "[cli]") {
+  for (const std::string& args : {std::string(), kCustom, std::string("--formation abreast --duration 25")}) {
+    const fs::path dir = workDir("roundtrip");
+    REQUIRE(run(dir, "inverse " + args + " --save-config c.toml --out a.csv").code == 0);
+    const Run r = run(dir, "inverse --config c.toml --out b.csv");
+    REQUIRE(r.code == 0);
+    const std::string a = slurp(dir / "a.csv"), b = slurp(dir / "b.csv");
+    CHECK(a.size() > 1000);
+    CHECK(a == b);
+    // The saved file is complete: saving again from it gives the same file.
+    REQUIRE(run(dir, "inverse --config c.toml --save-config d.toml --out e.csv").code == 0);
+    CHECK(slurp(dir / "c.toml") == slurp(dir / "d.toml"));
+  }
+  // Command-line values win over the file's.
+  const fs::path dir = workDir("roundtrip_override");
+  REQUIRE(run(dir, "inverse --save-config c.toml --out a.csv").code == 0);
+  REQUIRE(run(dir, "inverse --config c.toml --m0 20 --out b.csv").code == 0);
+  CHECK(slurp(dir / "a.csv") != slurp(dir / "b.csv"));
+}
+
+TEST_CASE("bad input: one-line error naming the problem, non-zero exit, no CSV left behind", "[cli]") {
+  struct Case {
+    const char* name;
+    std::string config;  // written to c.toml when not empty
+    std::string args;
+    const char* expect;  // must appear in the error line
+  };
+  const std::vector<Case> cases = {
+      {"unknown config key", "m0 = 10\nwheel_count = 4\n", "--config c.toml", "wheel_count"},
+      {"wrong value type in config", "m0 = \"heavy\"\n", "--config c.toml", "m0"},
+      {"wrong value type on the command line", "", "--rate fast", "rate"},
+      {"non-physical parameter", "", "--r -0.1", "parameter r"},
+      {"non-physical parameter in config", "l1 = 0\n", "--config c.toml", "parameter l1"},
+      {"negative mass", "", "--m1 -1", "parameter m1"},
+      {"tandem turning on the spot", "", "--v_segments 5,0 --omega_segments 2,0.5,3,0", "tandem"},
+      {"tandem turning while reversing through zero", "", "--v_initial 0.3 --v_segments 4,-0.3 --omega_initial 0.2 --omega_segments 4,0.2", "90 deg"},
+      {"zero duration", "", "--duration 0", "duration"},
+      {"negative duration", "", "--duration -2", "duration"},
+      {"zero rate", "", "--rate 0", "rate"},
+      {"negative rate", "", "--rate -1000", "rate"},
+      {"odd number of segment values", "", "--v_segments 3,0.4,5", "v_segments"},
+      {"non-positive segment duration", "", "--omega_segments 0,0.1", "duration"},
+      {"unknown formation", "", "--formation sideways", "formation"},
+      {"missing config file", "", "--config nothere.toml", "nothere.toml"},
+      {"unwritable output path", "", "--out /nonexistent-coopdyn-dir/x.csv", "/nonexistent-coopdyn-dir/x.csv"},
+      {"output path is a directory", "", "--out sub", "sub"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path dir = workDir("bad");
+    fs::create_directory(dir / "sub");
+    if (!c.config.empty()) std::ofstream(dir / "c.toml") << c.config;
+    const std::vector<std::string> before = entries(dir);
+    const Run r = run(dir, "inverse " + c.args);
+    CHECK(r.code != 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+    CHECK(r.err.rfind("coopdyn: error: ", 0) == 0);
+    CHECK(entries(dir) == before);  // no CSV, no temporary file
+    CHECK(fs::is_empty(dir / "sub"));
+  }
+}
+
+TEST_CASE("coopdyn --help and coopdyn inverse --help succeed", "[cli]") {
+  const fs::path dir = workDir("help");
+  const Run a = run(dir, "--help");
+  CHECK(a.code == 0);
+  CHECK(a.out.find("inverse") != std::string::npos);
+  const Run b = run(dir, "inverse --help");
+  CHECK(b.code == 0);
+  CHECK(b.out.find("--Iz11") != std::string::npos);
+  CHECK(b.out.find("--save-config") != std::string::npos);
+  CHECK(entries(dir).empty());
+}
