@@ -23,6 +23,12 @@ if(COOPDYN_TOP_LEVEL)
   endif()
   if(COOPDYN_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in
+    # std::regex, used by Catch2) once the sanitizers instrument the code; GCC's own
+    # documentation warns of such false positives under -fsanitize.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()
