@@ -5,3 +5,18 @@ if(TARGET coopdyn_app)
                                               COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
   add_dependencies(test_cli coopdyn_app)
 endif()
+
+# The figure script turns a (short) CSV into the three PNGs; needs Debian's matplotlib.
+if(TARGET coopdyn_app AND EXISTS /usr/bin/python3)
+  execute_process(COMMAND /usr/bin/python3 -c "import matplotlib, numpy" RESULT_VARIABLE COOPDYN_NO_MATPLOTLIB
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(COOPDYN_NO_MATPLOTLIB EQUAL 0)
+    set(plot_dir ${CMAKE_CURRENT_BINARY_DIR}/work/plot)
+    add_test(NAME "cli: plot_figures.py writes Fig. 4, 5 and 6 as PNG"
+             COMMAND sh -c "rm -rf '${plot_dir}' && mkdir -p '${plot_dir}' && cd '${plot_dir}' && \
+'$<TARGET_FILE:coopdyn_app>' inverse --rate 50 --save-config c.toml --out a.csv && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/apps/plot_figures.py' a.csv --config c.toml --outdir figs && \
+test -s figs/fig4_task.png && test -s figs/fig5_wheels.png && test -s figs/fig6_formation.png")
+    set_tests_properties("cli: plot_figures.py writes Fig. 4, 5 and 6 as PNG" PROPERTIES LABELS cli TIMEOUT 120)
+  endif()
+endif()
