@@ -83,8 +83,8 @@ Eigen::Matrix<Scalar, N, 1> gaussLegendre(const F& f, const Scalar& a, const Sca
   static constexpr double kWeight[3] = {0.4679139345726910473898703, 0.3607615730481386075698335,
                                         0.1713244923791703450402961};
   Eigen::Matrix<Scalar, N, 1> sum = Eigen::Matrix<Scalar, N, 1>::Zero();
+  // No shortcut for a == b: an autodiff scalar still carries d/db of the integral, f(b).
   const double span = scalarValue(Scalar(abs(b - a)));
-  if (span == 0.0) return sum;
   const int n = std::max(1, static_cast<int>(std::ceil(span / scalarValue(maxStep))));
   const Scalar h = (b - a) / Scalar(n);
   for (int k = 0; k < n; ++k) {

@@ -56,6 +56,20 @@ struct TaskT {
     return task;
   }
 
+  /// The same task in another scalar type (e.g. an autodiff scalar).
+  template <typename NewScalar>
+  TaskT<NewScalar> cast() const {
+    TaskT<NewScalar> out;
+    out.v = v.template cast<NewScalar>();
+    out.omega = omega.template cast<NewScalar>();
+    out.formation = formation;
+    out.x0 = NewScalar(scalarValue(x0));
+    out.y0 = NewScalar(scalarValue(y0));
+    out.theta0 = NewScalar(scalarValue(theta0));
+    out.duration = NewScalar(scalarValue(duration));
+    return out;
+  }
+
   /// Throws TrajectoryError naming the problem: a non-finite start pose, a
   /// duration that is not finite and > 0, a non-finite profile value.
   /// (The formation's feasibility is checked by TrajectoryT, which needs the

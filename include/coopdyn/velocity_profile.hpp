@@ -105,6 +105,16 @@ class VelocityProfileT {
     if (!std::isfinite(scalarValue(initial_))) fail("initial value", scalarValue(initial_), "must be finite");
   }
 
+  /// The same profile in another scalar type (values pass through double).
+  template <typename NewScalar>
+  VelocityProfileT<NewScalar> cast() const {
+    VelocityProfileT<NewScalar> out{NewScalar(scalarValue(initial_))};
+    for (int k = 0; k < count_; ++k) {
+      out.add(NewScalar(scalarValue(segments_[k].duration)), NewScalar(scalarValue(segments_[k].target)));
+    }
+    return out;
+  }
+
   /// Number of segments.
   int size() const { return count_; }
   /// Segment k (0 <= k < size()).

@@ -12,10 +12,25 @@
 #include <vector>
 
 #include "coopdyn/coopdyn.hpp"
+// After Eigen/Core (from coopdyn.hpp): the AutoDiff module needs it first.
+#include <unsupported/Eigen/AutoDiff>
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
+using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+
+// Every member of the task templates compiles for float and an autodiff scalar.
+template class coopdyn::VelocityProfileT<float>;
+template class coopdyn::PathT<float>;
+template class coopdyn::FormationKinematicsT<float>;
+template class coopdyn::TrajectoryT<float>;
+template struct coopdyn::TaskT<float>;
+template class coopdyn::VelocityProfileT<AD>;
+template class coopdyn::PathT<AD>;
+template class coopdyn::FormationKinematicsT<AD>;
+template class coopdyn::TrajectoryT<AD>;
+template struct coopdyn::TaskT<AD>;
 
 namespace {
 
@@ -394,4 +409,56 @@ TEST_CASE("bad task descriptions are rejected with TrajectoryError", "[task]") {
   Parameters bad = p;
   bad.l = -1.0;
   CHECK_THROWS_AS(Trajectory(bad, Task::defaultTask()), ParameterError);
+}
+
+TEST_CASE("autodiff in time of q(t) and q_N_dot(t) gives D(q) q_N_dot and q_N_ddot", "[formation]") {
+  const Parameters p = Parameters::defaults();
+  for (const Formation f : {Formation::kTandem, Formation::kAbreast}) {
+    const TrajectoryT<AD> tr(p.cast<AD>(), variedTask(f).cast<AD>());
+    for (double t = 0.0; t <= 15.5; t += 0.0625) {  // hits knots and breakpoints exactly
+      const FormationStateT<AD> s = tr.kinematics(AD(t, Eigen::Matrix<double, 1, 1>(1.0)));
+      Configuration q, dq;
+      WheelVector qd, dqd, qdd;
+      for (int i = 0; i < 9; ++i) {
+        q(i) = s.q(i).value();
+        dq(i) = s.q(i).derivatives()(0);
+      }
+      for (int i = 0; i < 4; ++i) {
+        qd(i) = s.qN_dot(i).value();
+        dqd(i) = s.qN_dot(i).derivatives()(0);
+        qdd(i) = s.qN_ddot(i).value();
+      }
+      INFO(formationName(f) << " t = " << t);
+      CHECK((dq - generalizedVelocity(p, q, qd)).cwiseAbs().maxCoeff() < 1e-12);
+      CHECK((dqd - qdd).cwiseAbs().maxCoeff() < 1e-12 * (1.0 + qdd.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+TEST_CASE("wheel angles and M's position are the integrals of their rates (independent Simpson rule)", "[formation]") {
+  const Parameters p = Parameters::defaults();
+  for (const Formation f : {Formation::kTandem, Formation::kAbreast}) {
+    Task task = variedTask(f);
+    const Trajectory tr(p, task);
+    // Simpson on 1 ms slices of the model's q_dot = D(q) q_N_dot, accumulated from q(0).
+    Configuration integral = tr.kinematics(0.0).q;
+    double worst = 0;
+    const double h = 1e-3;
+    const auto rate = [&](double t) {
+      const FormationState s = tr.kinematics(t);
+      return Configuration(generalizedVelocity(p, s.q, s.qN_dot));
+    };
+    Configuration fa = rate(0.0);
+    for (int k = 0; k < 15500; ++k) {
+      const double a = k * h;
+      const Configuration fb = rate(a + h);
+      integral += h / 6 * (fa + 4 * rate(a + h / 2) + fb);
+      fa = fb;
+      const Configuration q = tr.kinematics(a + h).q;
+      // x_M, y_M, wheel angles: the quadratures; phi, beta: closed forms.
+      worst = std::max(worst, (integral - q).cwiseAbs().maxCoeff());
+    }
+    INFO(formationName(f));
+    CHECK(worst < 1e-10);
+  }
 }
