@@ -1,1 +1,37 @@
-# Google Benchmark microbenchmarks are added here.
+# Google Benchmark microbenchmarks (bench/README.md). bench/run.sh builds
+# them in Release, runs them with repetitions and prints the table.
+find_package(benchmark 1.7 CONFIG QUIET)
+if(NOT benchmark_FOUND)
+  message(WARNING "coopdyn: Google Benchmark not found (Debian: libbenchmark-dev); benchmarks skipped")
+  return()
+endif()
+
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  message(WARNING "coopdyn: the benchmarks are built as '${CMAKE_BUILD_TYPE}', not Release: "
+                  "their timings say nothing about coopdyn (bench/run.sh builds Release)")
+endif()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/pinocchio/CoopdynPinocchio.cmake)
+coopdyn_find_pinocchio()
+
+add_executable(coopdyn_bench bench_main.cpp)
+target_link_libraries(coopdyn_bench PRIVATE coopdyn::coopdyn benchmark::benchmark)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _coopdyn_bt)
+target_compile_definitions(coopdyn_bench PRIVATE
+  COOPDYN_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  COOPDYN_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  COOPDYN_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_coopdyn_bt}}")
+
+if(COOPDYN_HAVE_PINOCCHIO)
+  target_sources(coopdyn_bench PRIVATE bench_pinocchio.cpp)
+  target_link_libraries(coopdyn_bench PRIVATE coopdyn_pinocchio_peer)
+  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_PINOCCHIO
+                                                   COOPDYN_BENCH_PINOCCHIO_VERSION="${pinocchio_VERSION}")
+endif()
+
+# CI builds the benchmarks and runs each once, briefly, so they cannot rot
+# (libbenchmark 1.7 takes --benchmark_min_time in seconds, without a unit).
+if(COOPDYN_BUILD_TESTS)
+  add_test(NAME coopdyn_bench_smoke COMMAND coopdyn_bench --benchmark_min_time=0.001)
+  set_tests_properties(coopdyn_bench_smoke PROPERTIES LABELS "no_sanitize;bench" TIMEOUT 600)
+endif()
