@@ -122,16 +122,21 @@ FormationVelocitiesT<Scalar> formationVelocities(const ParametersT<Scalar>& p, F
 /// each piece between breakpoints v and omega are each monotone (one
 /// smoothstep each), so v stays away from 0 on a piece iff its end values
 /// are non-zero and of the same sign, and omega vanishes on it iff both of
-/// its end values do. The abreast formation can follow any path.
+/// its end values do. Pieces beyond the path's horizon (the run's duration)
+/// are not checked. The abreast formation can follow any path.
 template <typename Scalar>
 void checkFormationTask(Formation formation, const PathT<Scalar>& path) {
   if (formation != Formation::kTandem) return;
   const BreakpointsT<Scalar>& b = path.breakpoints();
   const VelocityProfileT<Scalar>& v = path.speedProfile();
   const VelocityProfileT<Scalar>& w = path.turnRateProfile();
+  // Only the part of the profiles the run reaches counts (the path's horizon, if set).
+  const double horizon = scalarValue(path.horizon());
   for (int i = 0; i < b.count; ++i) {
     const Scalar t0 = b.t[i];
-    const Scalar t1 = i + 1 < b.count ? b.t[i + 1] : t0;  // the last piece is constant
+    if (horizon > 0.0 && i > 0 && scalarValue(t0) >= horizon) break;
+    Scalar t1 = i + 1 < b.count ? b.t[i + 1] : t0;  // the last piece is constant
+    if (horizon > 0.0 && scalarValue(t1) > horizon) t1 = Scalar(horizon);
     const double w0 = scalarValue(w.evaluate(t0).value), w1 = scalarValue(w.evaluate(t1).value);
     const double v0 = scalarValue(v.evaluate(t0).value), v1 = scalarValue(v.evaluate(t1).value);
     if (w0 == 0.0 && w1 == 0.0) continue;
@@ -153,6 +158,7 @@ struct TandemSpeedT {
   VelocityProfileT<Scalar> v;
   VelocityProfileT<Scalar> omega;
   Scalar half;  ///< l / 2 (m)
+  /// The robots' common forward speed w(t) (m/s).
   Eigen::Matrix<Scalar, 1, 1> operator()(const Scalar& t) const {
     using std::sqrt;
     const Scalar vv = v.evaluate(t).value;
@@ -180,6 +186,7 @@ struct FormationStateT {
 template <typename Scalar>
 class FormationKinematicsT {
  public:
+  /// Tabulates the tandem's arc-length quadrature up to the path's horizon (allocates).
   FormationKinematicsT(const ParametersT<Scalar>& p, Formation formation, const PathT<Scalar>& path)
       : p_(p),
         formation_(formation),
@@ -215,8 +222,11 @@ class FormationKinematicsT {
     return s;
   }
 
+  /// The formation.
   Formation formation() const { return formation_; }
+  /// M's path.
   const PathT<Scalar>& path() const { return path_; }
+  /// The parameters (r, l1, l are used).
   const ParametersT<Scalar>& parameters() const { return p_; }
 
  private:

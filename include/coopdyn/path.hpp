@@ -144,7 +144,9 @@ class PiecewiseIntegralT {
     return values_[lo] + gaussLegendre<N>(f_, times_[lo], t, step);
   }
 
+  /// The integrand.
   const F& integrand() const { return f_; }
+  /// The breakpoints the knots respect.
   const BreakpointsT<Scalar>& breakpoints() const { return breaks_; }
   /// Number of tabulated knots.
   std::size_t knots() const { return times_.size(); }
@@ -202,7 +204,9 @@ struct PathVelocityT {
   VelocityProfileT<Scalar> v;
   VelocityProfileT<Scalar> omega;
   Scalar theta0;
+  /// theta(t) = theta_0 + int_0^t omega (rad), exact.
   Scalar heading(const Scalar& t) const { return theta0 + omega.integral(t); }
+  /// [v cos theta, v sin theta](t) (m/s).
   Eigen::Matrix<Scalar, 2, 1> operator()(const Scalar& t) const {
     using std::cos;
     using std::sin;
@@ -236,8 +240,11 @@ class PathT {
     const Eigen::Matrix<Scalar, 2, 1> xy = position(t);
     return {xy(0), xy(1), heading(t), speedProfile().evaluate(t), turnRateProfile().evaluate(t)};
   }
+  /// v(t) (m/s).
   const VelocityProfileT<Scalar>& speedProfile() const { return position_.integrand().v; }
+  /// omega(t) = theta_dot (rad/s).
   const VelocityProfileT<Scalar>& turnRateProfile() const { return position_.integrand().omega; }
+  /// The merged breakpoints of both profiles (s).
   const BreakpointsT<Scalar>& breakpoints() const { return position_.breakpoints(); }
   /// The horizon given at construction (s).
   const Scalar& horizon() const { return horizon_; }

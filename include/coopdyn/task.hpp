@@ -167,8 +167,11 @@ class TrajectoryT {
     return static_cast<long>(n);
   }
 
+  /// The task as given.
   const TaskT<Scalar>& task() const { return task_; }
+  /// The (validated) parameters.
   const ParametersT<Scalar>& parameters() const { return kinematics_.parameters(); }
+  /// M's path.
   const PathT<Scalar>& path() const { return kinematics_.path(); }
 
  private:

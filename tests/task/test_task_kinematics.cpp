@@ -380,6 +380,8 @@ TEST_CASE("a tandem formation cannot turn where v = 0: TrajectoryError, never Na
   cross.omega.hold(4.0);
   cross.duration = 4.0;
   CHECK_THROWS_AS(Trajectory(p, cross), TrajectoryError);
+  cross.duration = 1.5;  // only the part of the profiles the run reaches counts: v > 0 until 2 s
+  CHECK_NOTHROW(Trajectory(p, cross));
   // Starting to turn at the instant the formation starts to move is also ruled out.
   Task start;
   start.v = VelocityProfile(0.0);
