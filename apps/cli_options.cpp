@@ -256,8 +256,9 @@ void ConfigFileOptions::add(CLI::App& app) {
   // `coopdyn <sub> --config FILE`: the subcommand hands --config to the main app.
   app.fallthrough();
   app.add_option("--save-config", savePath_,
-                 "write the complete effective configuration to this TOML file (a run from it "
-                 "reproduces the same output)")
+                 "write the complete effective configuration to this TOML file; a run from it "
+                 "(--config FILE, an option of the main app that also works after the subcommand) "
+                 "reproduces the same output")
       ->configurable(false);
 }
 

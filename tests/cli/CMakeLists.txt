@@ -4,6 +4,9 @@ if(TARGET coopdyn_app)
   target_compile_definitions(test_cli PRIVATE COOPDYN_EXE="$<TARGET_FILE:coopdyn_app>"
                                               COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
   add_dependencies(test_cli coopdyn_app)
+
+  coopdyn_add_test(test_csv_writer SOURCES test_csv_writer.cpp LIBRARIES coopdyn_cli LABELS cli)
+  target_compile_definitions(test_csv_writer PRIVATE COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 endif()
 
 # The figure script turns a (short) CSV into the three PNGs; needs Debian's matplotlib.
