@@ -181,7 +181,17 @@ struct SimulationSample {
 /// order. Not copyable; movable.
 ///
 /// Usage: construct, reset(t0, q0, qN_dot0), then advance(t) to increasing
-/// output times (or run() for a whole list).
+/// output times (or run() for a whole list). A moved-from simulator may only
+/// be destroyed or assigned to.
+///
+/// Example (a feedback controller; an open-loop schedule ignores q, qN_dot):
+///
+///     coopdyn::ForwardSimulator sim(p, [&](double t, const coopdyn::Configuration& q,
+///                                          const coopdyn::WheelVector& w) { return controller(t, q, w); });
+///     sim.reset(0.0, q0, coopdyn::WheelVector::Zero());
+///     sim.setStopTime(10.0);
+///     for (int k = 1; k <= 100; ++k) log(sim.advance(0.1 * k));
+///     const coopdyn::IntegratorStatistics st = sim.statistics();
 class ForwardSimulator {
  public:
   /// @param p valid parameters (validated here: ParameterError otherwise)
