@@ -9,6 +9,7 @@
 // inverse` (t .. ddalpha_22), then the torques applied and E; prints the run
 // statistics and the deviation from the task's own trajectory.
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,8 +20,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
@@ -95,8 +94,8 @@ class TorqueSchedule {
     const double s = (t - t_[i]) / h;
     if (scheme_ == Scheme::kLinear) return (1 - s) * tau_[i] + s * tau_[i + 1];
     const double s2 = s * s, s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * tau_[i] + (s3 - 2 * s2 + s) * h * right_[i] + (3 * s2 - 2 * s3) * tau_[i + 1] +
-           (s3 - s2) * h * left_[i + 1];
+    return (2 * s3 - 3 * s2 + 1) * tau_[i] + (s3 - 2 * s2 + s) * h * right_[i] +
+           (3 * s2 - 2 * s3) * tau_[i + 1] + (s3 - s2) * h * left_[i + 1];
   }
 
   double front() const { return t_.front(); }
@@ -162,7 +161,8 @@ TorqueSchedule readTorqueFile(const std::string& path, TorqueSchedule::Scheme sc
     if (line.empty()) continue;
     const std::vector<std::string> fields = splitCsvLine(line);
     if (fields.size() != header.size()) {
-      throw fail(number, std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
+      throw fail(number,
+                 std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
     }
     const auto value = [&](std::size_t k) {
       const char* begin = fields[k].c_str();
@@ -175,7 +175,8 @@ TorqueSchedule readTorqueFile(const std::string& path, TorqueSchedule::Scheme sc
     };
     const double t = value(it);
     if (!times.empty() && !(t > times.back())) {
-      throw fail(number, "t = " + formatDouble(t) + " does not increase (previous " + formatDouble(times.back()) + ")");
+      throw fail(number, "t = " + formatDouble(t) + " does not increase (previous " +
+                             formatDouble(times.back()) + ")");
     }
     WheelVector tau;
     for (int i = 0; i < kNumWheels; ++i) tau(i) = value(itau[i]);
@@ -200,10 +201,10 @@ struct SimulateOptions {
 
 /// The state columns of `coopdyn inverse` (t .. ddalpha_22), then the torques and E.
 std::vector<std::string> simulateColumns() {
-  return {"t",         "x_M",       "y_M",        "phi",        "beta_1",     "alpha_11",   "alpha_21",
-          "beta_2",    "alpha_12",  "alpha_22",   "dalpha_11",  "dalpha_21",  "dalpha_12",  "dalpha_22",
-          "ddalpha_11", "ddalpha_21", "ddalpha_12", "ddalpha_22", "tau_11",     "tau_21",     "tau_12",
-          "tau_22",    "E"};
+  return {"t",         "x_M",       "y_M",        "phi",        "beta_1",     "alpha_11",
+          "alpha_21",  "beta_2",    "alpha_12",   "alpha_22",   "dalpha_11",  "dalpha_21",
+          "dalpha_12", "dalpha_22", "ddalpha_11", "ddalpha_21", "ddalpha_12", "ddalpha_22",
+          "tau_11",    "tau_21",    "tau_12",     "tau_22",     "E"};
 }
 
 void runSimulate(const SimulateOptions& o) {
@@ -225,7 +226,9 @@ void runSimulate(const SimulateOptions& o) {
   TorqueFunction torque;
   std::string source;
   if (o.torques.empty()) {
-    torque = [&trajectory](double t, const Configuration&, const WheelVector&) { return trajectory.torques(t); };
+    torque = [&trajectory](double t, const Configuration&, const WheelVector&) {
+      return trajectory.torques(t);
+    };
     source = "the task's analytic inverse dynamics";
   } else {
     const auto scheme =
@@ -233,9 +236,9 @@ void runSimulate(const SimulateOptions& o) {
     auto schedule = std::make_shared<const TorqueSchedule>(readTorqueFile(o.torques, scheme, breakpoints));
     const double slack = 1e-9 * std::max(1.0, duration);
     if (schedule->front() > slack || schedule->back() < duration - slack) {
-      throw TorqueFileError("torque file " + o.torques + " covers [" + formatDouble(schedule->front()) + ", " +
-                            formatDouble(schedule->back()) + "] s, the task runs [0, " + formatDouble(duration) +
-                            "] s");
+      throw TorqueFileError("torque file " + o.torques + " covers [" + formatDouble(schedule->front()) +
+                            ", " + formatDouble(schedule->back()) + "] s, the task runs [0, " +
+                            formatDouble(duration) + "] s");
     }
     torque = [schedule](double t, const Configuration&, const WheelVector&) { return (*schedule)(t); };
     source = o.torques + " (" + std::to_string(schedule->size()) + " samples, " + o.interpolation + ")";
@@ -291,15 +294,17 @@ void runSimulate(const SimulateOptions& o) {
   csv.commit();
 
   if (!o.quiet) {
-    std::printf("coopdyn simulate: %ld samples over [0, %g] s to %s; torques: %s\n", n, duration, o.out.c_str(),
-                source.c_str());
-    std::printf("  CVODE %s, rtol %g, atol %g, resistance width %g rad/s: %ld steps, %ld rhs calls, "
-                "%ld error-test failures, %.3f s\n",
-                o.method.c_str(), options.relative_tolerance, options.absolute_tolerance, options.resistance_width,
-                st.steps, st.rhs_evaluations + st.rhs_evaluations_for_jacobian, st.error_test_failures, seconds);
-    std::printf("  deviation from the task's trajectory: %.3g m (x_M, y_M), %.3g rad (angles), %.3g rad/s "
-                "(wheel speeds)\n",
-                position, angle, speed);
+    std::printf("coopdyn simulate: %ld samples over [0, %g] s to %s; torques: %s\n", n, duration,
+                o.out.c_str(), source.c_str());
+    std::printf(
+        "  CVODE %s, rtol %g, atol %g, resistance width %g rad/s: %ld steps, %ld rhs calls, "
+        "%ld error-test failures, %.3f s\n",
+        o.method.c_str(), options.relative_tolerance, options.absolute_tolerance, options.resistance_width,
+        st.steps, st.rhs_evaluations + st.rhs_evaluations_for_jacobian, st.error_test_failures, seconds);
+    std::printf(
+        "  deviation from the task's trajectory: %.3g m (x_M, y_M), %.3g rad (angles), %.3g rad/s "
+        "(wheel speeds)\n",
+        position, angle, speed);
   }
 }
 

@@ -2,9 +2,8 @@
 // the energy balance under torques and resistance, agreement with an
 // independent fixed-step RK4 written here, convergence with the tolerances,
 // and clean typed errors (NaN torque, throwing torque, too few steps).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -120,13 +119,16 @@ TEST_CASE("without torque and resistance the kinetic energy and the invariants s
   options.relative_tolerance = 1e-12;
   options.absolute_tolerance = 1e-12;
   options.resistance_width = 0.0;  // irrelevant with f = 0: the RHS is smooth
-  const auto zero = [](double, const Configuration&, const WheelVector&) { return WheelVector::Zero().eval(); };
+  const auto zero = [](double, const Configuration&, const WheelVector&) {
+    return WheelVector::Zero().eval();
+  };
   for (int trial = 0; trial < 3; ++trial) {
     Parameters p = rnd.parameters();
     p.f.setZero();
     const Configuration q0 = rnd.configuration();
     const WheelVector w0 = rnd.vector4(-5.0, 5.0);
-    const coopdyn::SimulationResult r = coopdyn::simulate(p, zero, 0.0, q0, w0, linspace(0.0, 100.0, 201), options);
+    const coopdyn::SimulationResult r =
+        coopdyn::simulate(p, zero, 0.0, q0, w0, linspace(0.0, 100.0, 201), options);
     const double E0 = r.samples.front().energy;
     const Eigen::Vector3d I0 = invariants(p, q0);
     double drift = 0.0, invariant_error = 0.0;
@@ -145,7 +147,8 @@ TEST_CASE("without torque and resistance the kinetic energy and the invariants s
   }
 }
 
-TEST_CASE("under torques and rolling resistance E(t) - E(0) equals the integrated power", "[integrator][energy]") {
+TEST_CASE("under torques and rolling resistance E(t) - E(0) equals the integrated power",
+          "[integrator][energy]") {
   coopdyn_test::RandomModel rnd(coopdyn_test::kSeed + 5);
   for (const IntegrationMethod method : {IntegrationMethod::kAdams, IntegrationMethod::kBdf}) {
     for (int trial = 0; trial < 3; ++trial) {
@@ -164,8 +167,8 @@ TEST_CASE("under torques and rolling resistance E(t) - E(0) equals the integrate
       double scale = 0.0, balance = 0.0, resistance = 0.0;
       for (const SimulationSample& s : r.samples) {
         scale = std::max({scale, s.energy, std::abs(s.torque_work)});
-        balance = std::max(balance, std::abs(s.energy - r.samples.front().energy - s.torque_work -
-                                             s.resistance_work));
+        balance = std::max(balance,
+                           std::abs(s.energy - r.samples.front().energy - s.torque_work - s.resistance_work));
         resistance = std::min(resistance, s.resistance_work);
       }
       std::printf("[balance] %s trial %d: energy scale %.4g J, resistance work %.4g J, max |dE - W| %.3g J\n",
@@ -177,7 +180,9 @@ TEST_CASE("under torques and rolling resistance E(t) - E(0) equals the integrate
       double simpson_tau = 0.0, simpson_res = 0.0;
       for (std::size_t i = 0; i + 2 < r.samples.size(); i += 2) {
         const double h = r.samples[i + 1].t - r.samples[i].t;
-        const auto pt = [&](std::size_t k) { return coopdyn::torquePower(r.samples[k].qN_dot, r.samples[k].tau); };
+        const auto pt = [&](std::size_t k) {
+          return coopdyn::torquePower(r.samples[k].qN_dot, r.samples[k].tau);
+        };
         const auto pr = [&](std::size_t k) {
           return coopdyn::resistancePower(p, r.samples[k].qN_dot, options.resistance_width);
         };
@@ -271,13 +276,15 @@ TEST_CASE("a torque callable returning NaN raises IntegratorError with the flag 
     } catch (const IntegratorError& e) {
       // SUNDIALS 6's fixed-point iteration (Adams) reports the RHS failure
       // as non-convergence; Newton (BDF) passes it on.
-      const std::string expected = method == IntegrationMethod::kAdams ? "CV_CONV_FAILURE" : "CV_RHSFUNC_FAIL";
+      const std::string expected =
+          method == IntegrationMethod::kAdams ? "CV_CONV_FAILURE" : "CV_RHSFUNC_FAIL";
       CHECK(e.function() == "CVode");
       CHECK(e.flagName() == expected);
       CHECK(e.flag() < 0);
       CHECK(e.time() > 0.0);
       CHECK(e.time() <= 0.5);  // the last successful step, before the first NaN
-      CHECK_THAT(e.what(), Catch::Contains(expected) && Catch::Contains("torque callable returned [0.5 0.5 nan 0.5]"));
+      CHECK_THAT(e.what(),
+                 Catch::Contains(expected) && Catch::Contains("torque callable returned [0.5 0.5 nan 0.5]"));
       // CVODE stopped promptly instead of creeping up to t = 0.5.
       CHECK(sim.statistics().steps < 1000);
     }
@@ -295,8 +302,9 @@ TEST_CASE("a torque callable returning NaN raises IntegratorError with the flag 
   ForwardSimulator sim(p, always_nan);
   sim.reset(0.0, Configuration::Zero(), WheelVector::Zero());
   CHECK_THROWS_AS(sim.advance(1.0), IntegratorError);
-  CHECK_THROWS_AS(coopdyn::simulate(p, always_nan, 0.0, Configuration::Zero(), WheelVector::Zero(), {0.0, 1.0}),
-                  IntegratorError);
+  CHECK_THROWS_AS(
+      coopdyn::simulate(p, always_nan, 0.0, Configuration::Zero(), WheelVector::Zero(), {0.0, 1.0}),
+      IntegratorError);
 }
 
 TEST_CASE("an exception thrown by the torque callable reaches the caller unchanged", "[integrator][errors]") {
@@ -312,7 +320,8 @@ TEST_CASE("an exception thrown by the torque callable reaches the caller unchang
   CHECK_THROWS_AS(sim.advance(1.0), std::domain_error);
 }
 
-TEST_CASE("a step limit too small to finish raises IntegratorError CV_TOO_MUCH_WORK", "[integrator][errors]") {
+TEST_CASE("a step limit too small to finish raises IntegratorError CV_TOO_MUCH_WORK",
+          "[integrator][errors]") {
   const Parameters p = Parameters::defaults();
   const SmoothTorque torque{WheelVector::Constant(0.5), WheelVector::Constant(1.0), WheelVector::Zero(), 0.0};
   IntegratorOptions options;
@@ -333,7 +342,9 @@ TEST_CASE("a step limit too small to finish raises IntegratorError CV_TOO_MUCH_W
 
 TEST_CASE("options out of range raise IntegratorOptionError naming the option", "[integrator][errors]") {
   const Parameters p = Parameters::defaults();
-  const auto zero = [](double, const Configuration&, const WheelVector&) { return WheelVector::Zero().eval(); };
+  const auto zero = [](double, const Configuration&, const WheelVector&) {
+    return WheelVector::Zero().eval();
+  };
   const auto rejected = [&](IntegratorOptions o) -> std::string {
     try {
       ForwardSimulator sim(p, zero, o);

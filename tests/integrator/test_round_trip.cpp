@@ -1,9 +1,8 @@
 // Round trip: the default task's analytic inverse-dynamics torques (eq. 4.4),
 // applied open loop from the task's initial state, reproduce the task's
 // trajectory (independent reference: the analytic inverse kinematics).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +32,9 @@ struct RoundTrip {
 
 RoundTrip roundTrip(const Parameters& p, const Task& task, const IntegratorOptions& options) {
   const Trajectory trajectory(p, task, options.resistance_width);
-  const auto torque = [&](double t, const Configuration&, const WheelVector&) { return trajectory.torques(t); };
+  const auto torque = [&](double t, const Configuration&, const WheelVector&) {
+    return trajectory.torques(t);
+  };
   const coopdyn::FormationState start = trajectory.kinematics(0.0);
   std::vector<double> times;
   for (int k = 0; k <= 400; ++k) times.push_back(task.duration * k / 400.0);
@@ -58,16 +59,18 @@ RoundTrip roundTrip(const Parameters& p, const Task& task, const IntegratorOptio
 }
 
 void report(const char* name, const RoundTrip& r) {
-  std::printf("[round trip] %s: %.3g m, %.3g rad, %.3g rad/s, %.3g J; %ld steps, %ld rhs, %ld error-test "
-              "failures, %.3f s\n",
-              name, r.position, r.angle, r.speed, r.energy, r.statistics.steps, r.statistics.rhs_evaluations,
-              r.statistics.error_test_failures, r.seconds);
+  std::printf(
+      "[round trip] %s: %.3g m, %.3g rad, %.3g rad/s, %.3g J; %ld steps, %ld rhs, %ld error-test "
+      "failures, %.3f s\n",
+      name, r.position, r.angle, r.speed, r.energy, r.statistics.steps, r.statistics.rhs_evaluations,
+      r.statistics.error_test_failures, r.seconds);
 }
 
 }  // namespace
 
-TEST_CASE("the default task's inverse-dynamics torques, open loop, reproduce its trajectory to 1e-6 m and rad",
-          "[integrator][round-trip]") {
+TEST_CASE(
+    "the default task's inverse-dynamics torques, open loop, reproduce its trajectory to 1e-6 m and rad",
+    "[integrator][round-trip]") {
   const Parameters p = Parameters::defaults();
   const Task task = Task::defaultTask();
   SECTION("Adams, default options (regularised resistance, width 1e-2 rad/s)") {

@@ -1,11 +1,10 @@
 // `coopdyn simulate` end to end: runs the executable, reads its CSV and
 // checks it against the analytic task (the round trip), the columns of
 // `coopdyn inverse`, torque files, --save-config / --config, and the errors.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -84,14 +83,16 @@ std::vector<double> deviation(const Csv& csv, double width) {
       const double d = std::abs(row[1 + i] - ref.q(i));
       e[i < 2 ? 0 : 1] = std::max(e[i < 2 ? 0 : 1], d);
     }
-    for (int i = 0; i < coopdyn::kNumWheels; ++i) e[2] = std::max(e[2], std::abs(row[10 + i] - ref.qN_dot(i)));
+    for (int i = 0; i < coopdyn::kNumWheels; ++i)
+      e[2] = std::max(e[2], std::abs(row[10 + i] - ref.qN_dot(i)));
   }
   return e;
 }
 
 }  // namespace
 
-TEST_CASE("coopdyn simulate with no arguments reproduces the default task (the round trip)", "[cli][simulate]") {
+TEST_CASE("coopdyn simulate with no arguments reproduces the default task (the round trip)",
+          "[cli][simulate]") {
   const Run r = runCoopdyn("simulate");
   INFO(r.err);
   REQUIRE(r.code == 0);
@@ -131,7 +132,7 @@ TEST_CASE("coopdyn simulate --torques interpolates a torque CSV", "[cli][simulat
   REQUIRE(runCoopdyn("simulate --quiet --out cli_torques.csv").code == 0);
   for (const char* scheme : {"hermite", "linear"}) {
     const Run r = runCoopdyn(std::string("simulate --torques cli_torques.csv --interpolation ") + scheme +
-                          " --out cli_from_file.csv");
+                             " --out cli_from_file.csv");
     INFO(scheme << ": " << r.out << r.err);
     REQUIRE(r.code == 0);
     const std::vector<double> e = deviation(readCsv("cli_from_file.csv"), coopdyn::kDefaultResistanceWidth);
@@ -147,7 +148,8 @@ TEST_CASE("coopdyn simulate --torques interpolates a torque CSV", "[cli][simulat
   CHECK(r.code == 0);
 }
 
-TEST_CASE("coopdyn simulate --save-config then --config reproduces the output bit for bit", "[cli][simulate]") {
+TEST_CASE("coopdyn simulate --save-config then --config reproduces the output bit for bit",
+          "[cli][simulate]") {
   const Run a = runCoopdyn(
       "simulate --quiet --method bdf --rtol 1e-10 --atol 1e-10 --rate 50 --resistance_width 0.02 --m0 12 "
       "--save-config cli_sim.toml --out cli_a.csv");
@@ -169,7 +171,8 @@ TEST_CASE("coopdyn simulate reports bad input and integrator failures in one lin
     CHECK_THAT(r.err, Catch::Contains("torque file no_such_file.csv: cannot be opened"));
   }
   {
-    std::ofstream(kDir + "/cli_nan.csv") << "t,tau_11,tau_21,tau_12,tau_22\n0,0,0,0,0\n10,nan,0,0,0\n20,0,0,0,0\n";
+    std::ofstream(kDir + "/cli_nan.csv")
+        << "t,tau_11,tau_21,tau_12,tau_22\n0,0,0,0,0\n10,nan,0,0,0\n20,0,0,0,0\n";
     const Run r = runCoopdyn("simulate --torques cli_nan.csv --out cli_bad.csv");
     CHECK(r.code == 1);
     CHECK_THAT(r.err, Catch::Contains("line 3") && Catch::Contains("not a finite number"));
