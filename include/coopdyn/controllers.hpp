@@ -148,6 +148,7 @@ class ComputedTorqueT {
     return inverseDynamics(model_, q, qN_dot, command, width_);
   }
 
+  /// The controller's (possibly wrong) model of the formation.
   const ParametersT<Scalar>& model() const { return model_; }
 
  private:
@@ -219,6 +220,7 @@ class SlotineLiT {
            kD_.cwiseProduct(t.s);
   }
 
+  /// The controller's (possibly wrong) model of the formation.
   const ParametersT<Scalar>& model() const { return model_; }
 
  private:
@@ -296,6 +298,7 @@ class AdaptiveSlotineLiT {
     return kinetic + err.cwiseProduct(err).cwiseQuotient(gamma_).sum() / Scalar(2);
   }
 
+  /// The diagonal of Gamma (10).
   const DynamicParametersT<Scalar>& gamma() const { return gamma_; }
 
  private:
