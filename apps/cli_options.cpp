@@ -142,9 +142,9 @@ void TaskOptions::add(CLI::App& app) {
   app.add_option("--x0", x0_, "x_M at t = 0 (m)")->capture_default_str()->group(g);
   app.add_option("--y0", y0_, "y_M at t = 0 (m)")->capture_default_str()->group(g);
   app.add_option("--theta0", theta0_, "M's path heading at t = 0 (rad)")->capture_default_str()->group(g);
-  durationOption_ = app.add_option("--duration", duration_,
-                                   "length of the run (s); default: the end of the longer profile")
-                        ->group(g);
+  durationOption_ =
+      app.add_option("--duration", duration_, "length of the run (s); default: the end of the longer profile")
+          ->group(g);
   app.add_option("--rate", rate_, "sample rate of the output (Hz)")->capture_default_str()->group(g);
 }
 

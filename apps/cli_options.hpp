@@ -20,12 +20,11 @@
 /// written by ConfigWriter with every effective value in "%.17g" reads back
 /// to the same doubles, so a run from it reproduces the same output bit for bit.
 
+#include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "coopdyn/parameters.hpp"
 #include "coopdyn/task.hpp"

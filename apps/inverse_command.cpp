@@ -3,11 +3,10 @@
 // q_N_ddot; eq. 4.4 the wheel torques; eq. 3.13 the constraint forces. One
 // CSV row per sample at --rate.
 
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
@@ -27,13 +26,17 @@ struct InverseOptions {
 
 /// The CSV columns: the 22 of issue 3 in their order, then the extras.
 std::vector<std::string> inverseColumns() {
-  return {"t",          "x_M",        "y_M",          "phi",          "beta_1",       "alpha_11",
-          "alpha_21",   "beta_2",     "alpha_12",     "alpha_22",     "dalpha_11",    "dalpha_21",
-          "dalpha_12",  "dalpha_22",  "ddalpha_11",   "ddalpha_21",   "ddalpha_12",   "ddalpha_22",
-          "tau_11",     "tau_21",     "tau_12",       "tau_22",       "v",            "omega",
-          "lambda_1",   "lambda_2",   "lambda_3",     "lambda_4",     "lambda_5",     "E",
-          "P",          "theta",      "delta",        "v_1",          "omega_1",      "v_2",
-          "omega_2",    "rigid_lat_1", "rigid_lat_2", "rigid_long_1", "rigid_long_2", "rigid_stretch"};
+  // clang-format off
+  return {"t", "x_M", "y_M", "phi", "beta_1", "alpha_11", "alpha_21", "beta_2", "alpha_12", "alpha_22",
+          "dalpha_11", "dalpha_21", "dalpha_12", "dalpha_22",
+          "ddalpha_11", "ddalpha_21", "ddalpha_12", "ddalpha_22",
+          "tau_11", "tau_21", "tau_12", "tau_22",
+          "v", "omega", "lambda_1", "lambda_2", "lambda_3", "lambda_4", "lambda_5", "E",
+          // extras: power of the torques, path heading, tandem steering angle, robot velocities,
+          // the rigid-beam residual (formation_kinematics.hpp)
+          "P", "theta", "delta", "v_1", "omega_1", "v_2", "omega_2",
+          "rigid_lat_1", "rigid_lat_2", "rigid_long_1", "rigid_long_2", "rigid_stretch"};
+  // clang-format on
 }
 
 void runInverse(const InverseOptions& o) {

@@ -1,12 +1,11 @@
 // coopdyn: the command line. Each subcommand lives in its own file
 // (apps/<name>_command.cpp) and registers itself (commands.hpp).
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
@@ -29,8 +28,7 @@ bool registerCommand(const char* name, CommandFactory factory) {
 
 void addRegisteredCommands(CLI::App& app) {
   std::vector<std::pair<std::string, CommandFactory>> commands = registry();
-  std::sort(commands.begin(), commands.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& command : commands) command.second(app);
 }
 

@@ -23,11 +23,10 @@
 /// (s_j = int v -+ (l/2)(theta - theta_0)) and a quadrature (path.hpp) for
 /// the tandem one.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "coopdyn/errors.hpp"
 #include "coopdyn/kinematics.hpp"
@@ -57,9 +56,9 @@ inline Formation parseFormation(const std::string& name) {
 /// The steering of the formation at one time.
 template <typename Scalar>
 struct FormationSteeringT {
-  Scalar delta;        ///< beta_1 - phi for the tandem (rad); 0 for abreast
-  Scalar delta_dot;    ///< (rad/s)
-  Scalar delta_ddot;   ///< (rad/s^2)
+  Scalar delta;       ///< beta_1 - phi for the tandem (rad); 0 for abreast
+  Scalar delta_dot;   ///< (rad/s)
+  Scalar delta_ddot;  ///< (rad/s^2)
 };
 
 /// The robots' velocities at one time: nu = [v_1, beta_1_dot, v_2, beta_2_dot]
@@ -75,8 +74,8 @@ struct FormationVelocitiesT {
 /// (docs/model.md, "When the model is exact") from v, omega and their first
 /// two derivatives. Tandem: delta = atan(u / v), u = l omega / 2,
 ///   delta_dot  = (u_dot v - u v_dot) / (v^2 + u^2),
-///   delta_ddot = ((u_ddot v - u v_ddot)(v^2 + u^2) - 2 (u_dot v - u v_dot)(v v_dot + u u_dot)) / (v^2 + u^2)^2,
-///   w = sign(v) sqrt(v^2 + u^2), w_dot = (v v_dot + u u_dot) / w;
+///   delta_ddot = ((u_ddot v - u v_ddot)(v^2 + u^2) - 2 (u_dot v - u v_dot)(v v_dot + u u_dot)) / (v^2 +
+///   u^2)^2, w = sign(v) sqrt(v^2 + u^2), w_dot = (v v_dot + u u_dot) / w;
 /// where omega, omega_dot, omega_ddot are all exactly zero (a straight run,
 /// possibly at rest) delta = 0 and w = v. Never throws; for a tandem task
 /// with v = 0 and omega != 0 the result is not finite, which
@@ -171,12 +170,12 @@ struct TandemSpeedT {
 /// The full state of the formation at one time.
 template <typename Scalar>
 struct FormationStateT {
-  Scalar t;                               ///< time (s)
-  PathSampleT<Scalar> path;               ///< M's path and the profiles
-  ConfigurationT<Scalar> q;               ///< the 9 coordinates (m, rad)
-  WheelVectorT<Scalar> qN_dot;            ///< wheel speeds (rad/s)
-  WheelVectorT<Scalar> qN_ddot;           ///< wheel accelerations (rad/s^2)
-  FormationVelocitiesT<Scalar> robots;    ///< nu, nu_dot, steering
+  Scalar t;                             ///< time (s)
+  PathSampleT<Scalar> path;             ///< M's path and the profiles
+  ConfigurationT<Scalar> q;             ///< the 9 coordinates (m, rad)
+  WheelVectorT<Scalar> qN_dot;          ///< wheel speeds (rad/s)
+  WheelVectorT<Scalar> qN_ddot;         ///< wheel accelerations (rad/s^2)
+  FormationVelocitiesT<Scalar> robots;  ///< nu, nu_dot, steering
 };
 
 /// Inverse kinematics of a formation along a path: q(t), q_N_dot(t),
@@ -270,7 +269,8 @@ class FormationKinematicsT {
 /// only for special motions, such as the tandem and abreast formations of
 /// formationVelocities() (docs/model.md, "When the model is exact").
 template <typename Scalar, typename DerivedQ, typename DerivedV>
-Eigen::Matrix<Scalar, 5, 1> rigidBeamResidual(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
+Eigen::Matrix<Scalar, 5, 1> rigidBeamResidual(const ParametersT<Scalar>& p,
+                                              const Eigen::MatrixBase<DerivedQ>& q,
                                               const Eigen::MatrixBase<DerivedV>& q_dot) {
   using std::cos;
   using std::sin;

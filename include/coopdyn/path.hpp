@@ -14,15 +14,14 @@
 /// straddles one. The integral at every knot is tabulated once, so an
 /// evaluation at any t is one 6-point pass from the knot below t.
 
+#include <Eigen/Core>
+#include <Eigen/StdVector>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/StdVector>
 
 #include "coopdyn/velocity_profile.hpp"
 
@@ -42,7 +41,10 @@ struct BreakpointsT {
     int lo = 0, hi = count - 1;
     while (lo < hi) {
       const int mid = (lo + hi + 1) / 2;
-      if (t[mid] <= time) lo = mid; else hi = mid - 1;
+      if (t[mid] <= time)
+        lo = mid;
+      else
+        hi = mid - 1;
     }
     return lo;
   }
@@ -138,7 +140,10 @@ class PiecewiseIntegralT {
     std::size_t lo = 0, hi = times_.size() - 1;  // last knot <= t
     while (lo < hi) {
       const std::size_t mid = (lo + hi + 1) / 2;
-      if (times_[mid] <= t) lo = mid; else hi = mid - 1;
+      if (times_[mid] <= t)
+        lo = mid;
+      else
+        hi = mid - 1;
     }
     const Scalar step = lo + 1 == times_.size() ? knotStep_ : Scalar(1e300);
     return values_[lo] + gaussLegendre<N>(f_, times_[lo], t, step);
@@ -159,7 +164,8 @@ class PiecewiseIntegralT {
     const Vector left = gaussLegendre<N>(f_, a, m, inf);
     const Vector right = gaussLegendre<N>(f_, m, b, inf);
     const double err = scalarValue(Scalar((whole - left - right).cwiseAbs().maxCoeff()));
-    const double size = scalarValue(Scalar(values_.back().cwiseAbs().maxCoeff() + whole.cwiseAbs().maxCoeff()));
+    const double size =
+        scalarValue(Scalar(values_.back().cwiseAbs().maxCoeff() + whole.cwiseAbs().maxCoeff()));
     // A few units of rounding of the scalar type; the depth limit (parts of
     // knotStep / 2^16) only matters for integrands that are not smooth.
     const double tol = 16.0 * unitRoundoff() * (1.0 + size);
@@ -191,11 +197,11 @@ class PiecewiseIntegralT {
 /// M's path at one time: position, heading and the profiles with their derivatives.
 template <typename Scalar>
 struct PathSampleT {
-  Scalar x;                        ///< x_M (m)
-  Scalar y;                        ///< y_M (m)
-  Scalar theta;                    ///< path heading (rad)
-  ProfileSampleT<Scalar> v;        ///< v, v_dot, v_ddot (m/s, m/s^2, m/s^3)
-  ProfileSampleT<Scalar> omega;    ///< omega = theta_dot, theta_ddot, theta_dddot (rad/s, ...)
+  Scalar x;                      ///< x_M (m)
+  Scalar y;                      ///< y_M (m)
+  Scalar theta;                  ///< path heading (rad)
+  ProfileSampleT<Scalar> v;      ///< v, v_dot, v_ddot (m/s, m/s^2, m/s^3)
+  ProfileSampleT<Scalar> omega;  ///< omega = theta_dot, theta_ddot, theta_dddot (rad/s, ...)
 };
 
 /// The velocity of M along the path, [v cos theta, v sin theta] (m/s).

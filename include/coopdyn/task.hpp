@@ -31,7 +31,8 @@ struct TaskT {
   Scalar x0 = Scalar(0);      ///< x_M(0) (m)
   Scalar y0 = Scalar(0);      ///< y_M(0) (m)
   Scalar theta0 = Scalar(0);  ///< theta(0), M's path heading (rad)
-  Scalar duration = Scalar(0);  ///< length of the run (s); the profiles hold their final values after their end
+  Scalar duration =
+      Scalar(0);  ///< length of the run (s); the profiles hold their final values after their end
 
   /// The embedded default task of docs/model.md: 20 s, tandem. v rises from
   /// rest to 0.4 m/s over 3 s, holds, and returns to rest over the last 3 s
@@ -47,9 +48,13 @@ struct TaskT {
     task.v.add(Scalar(3), Scalar(0.4)).hold(Scalar(14)).add(Scalar(3), Scalar(0));
     task.omega = VelocityProfileT<Scalar>(Scalar(0));
     task.omega.hold(Scalar(3))
-        .add(Scalar(2), peak).hold(Scalar(1.5)).add(Scalar(2), Scalar(0))
+        .add(Scalar(2), peak)
+        .hold(Scalar(1.5))
+        .add(Scalar(2), Scalar(0))
         .hold(Scalar(2))
-        .add(Scalar(2), -peak).hold(Scalar(1.5)).add(Scalar(2), Scalar(0))
+        .add(Scalar(2), -peak)
+        .hold(Scalar(1.5))
+        .add(Scalar(2), Scalar(0))
         .hold(Scalar(4));
     task.formation = Formation::kTandem;
     task.duration = Scalar(20);
@@ -101,12 +106,12 @@ struct TaskT {
 /// Everything along the trajectory at one time.
 template <typename Scalar>
 struct TrajectoryPointT {
-  FormationStateT<Scalar> state;        ///< t, path, q, q_N_dot, q_N_ddot, robot velocities
-  ConfigurationT<Scalar> q_dot;         ///< D q_N_dot (9), eq. 2.3
-  WheelVectorT<Scalar> tau;             ///< wheel torques M_ij (N m), eq. 4.4
-  ConstraintVectorT<Scalar> lambda;     ///< constraint forces (N, N, N m, N m, N m), eq. 3.13
-  Scalar energy;                        ///< kinetic energy E (J), eq. 3.8
-  Scalar power;                         ///< power of the torques tau . q_N_dot (W)
+  FormationStateT<Scalar> state;          ///< t, path, q, q_N_dot, q_N_ddot, robot velocities
+  ConfigurationT<Scalar> q_dot;           ///< D q_N_dot (9), eq. 2.3
+  WheelVectorT<Scalar> tau;               ///< wheel torques M_ij (N m), eq. 4.4
+  ConstraintVectorT<Scalar> lambda;       ///< constraint forces (N, N, N m, N m, N m), eq. 3.13
+  Scalar energy;                          ///< kinetic energy E (J), eq. 3.8
+  Scalar power;                           ///< power of the torques tau . q_N_dot (W)
   Eigen::Matrix<Scalar, 5, 1> rigidBeam;  ///< rigidBeamResidual(q, q_dot) (m/s)
 };
 
@@ -163,7 +168,8 @@ class TrajectoryT {
     }
     // The small margin keeps t = duration when duration * rate is an integer up to rounding.
     const double n = std::floor(scalarValue(task_.duration) * rate * (1.0 + 1e-12)) + 1.0;
-    if (!(n < 1e9)) throw TrajectoryError("task: duration * sample rate is too large (more than 1e9 samples)");
+    if (!(n < 1e9))
+      throw TrajectoryError("task: duration * sample rate is too large (more than 1e9 samples)");
     return static_cast<long>(n);
   }
 

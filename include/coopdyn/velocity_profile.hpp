@@ -43,9 +43,9 @@ struct ProfileSegmentT {
 /// A profile's value and its first two time derivatives at one time.
 template <typename Scalar>
 struct ProfileSampleT {
-  Scalar value;   ///< e.g. v (m/s) or omega (rad/s)
-  Scalar rate;    ///< d value / dt
-  Scalar accel;   ///< d^2 value / dt^2
+  Scalar value;  ///< e.g. v (m/s) or omega (rad/s)
+  Scalar rate;   ///< d value / dt
+  Scalar accel;  ///< d^2 value / dt^2
 };
 
 /// The quintic smoothstep and its derivatives with respect to s, s in [0, 1]:
@@ -90,8 +90,8 @@ class VelocityProfileT {
     segments_[count_] = {duration, target};
     start_[count_] = count_ == 0 ? Scalar(0) : start_[count_ - 1] + segments_[count_ - 1].duration;
     from_[count_] = finalValue();
-    integral_[count_] = count_ == 0 ? Scalar(0)
-                                    : integral_[count_ - 1] + segmentIntegral(count_ - 1, Scalar(1));
+    integral_[count_] =
+        count_ == 0 ? Scalar(0) : integral_[count_ - 1] + segmentIntegral(count_ - 1, Scalar(1));
     ++count_;
     return *this;
   }
@@ -147,8 +147,8 @@ class VelocityProfileT {
   Scalar integral(const Scalar& t) const {
     if (count_ == 0 || t <= Scalar(0)) return initial_ * t;
     const int k = find(t);
-    if (k == -2) return integral_[count_ - 1] + segmentIntegral(count_ - 1, Scalar(1)) +
-                        finalValue() * (t - duration());
+    if (k == -2)
+      return integral_[count_ - 1] + segmentIntegral(count_ - 1, Scalar(1)) + finalValue() * (t - duration());
     return integral_[k] + segmentIntegral(k, Scalar((t - start_[k]) / segments_[k].duration));
   }
 
@@ -160,7 +160,10 @@ class VelocityProfileT {
     int lo = 0, hi = count_ - 1;  // binary search: last start <= t
     while (lo < hi) {
       const int mid = (lo + hi + 1) / 2;
-      if (start_[mid] <= t) lo = mid; else hi = mid - 1;
+      if (start_[mid] <= t)
+        lo = mid;
+      else
+        hi = mid - 1;
     }
     return lo;
   }

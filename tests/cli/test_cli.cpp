@@ -3,11 +3,10 @@
 // its angle and velocity columns, the config round trip, and every bad input
 // (one-line error, non-zero exit, no CSV left behind).
 
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -45,7 +44,8 @@ std::string slurp(const fs::path& p) {
 
 // Runs `coopdyn <args>` in dir, capturing stdout, stderr and the exit code.
 Run run(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" COOPDYN_EXE "' " + args + " > stdout.txt 2> stderr.txt";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && '" COOPDYN_EXE "' " + args + " > stdout.txt 2> stderr.txt";
   const int status = std::system(cmd.c_str());
   Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -99,7 +99,8 @@ std::vector<std::string> entries(const fs::path& dir) {
   return names;
 }
 
-const char* const kState[] = {"x_M", "y_M", "phi", "beta_1", "alpha_11", "alpha_21", "beta_2", "alpha_12", "alpha_22"};
+const char* const kState[] = {"x_M",      "y_M",    "phi",      "beta_1",  "alpha_11",
+                              "alpha_21", "beta_2", "alpha_12", "alpha_22"};
 const char* const kWheels[] = {"11", "21", "12", "22"};
 
 // The library's torques, lambda and E from the CSV's own state columns.
@@ -141,7 +142,8 @@ void checkDynamicsFromState(const Csv& csv, const Parameters& p) {
 // omega_ddot, whose rate jumps where a smoothstep starts: C2 profiles give
 // continuous accelerations, not smooth ones), so there the central
 // difference of the velocity is only O(h): h |jump| / 4 <= h 50 / 4.
-void checkFiniteDifferences(const Csv& csv, const Parameters& p, double rate, const std::vector<double>& breaks) {
+void checkFiniteDifferences(const Csv& csv, const Parameters& p, double rate,
+                            const std::vector<double>& breaks) {
   const double h = 1.0 / rate;
   const double tolV = h * h / 6 * 50 * 2, tolA = h * h / 6 * 500 * 2, tolKink = h * 50 / 4;
   double worstV = 0, worstA = 0, worstKink = 0, worstPose = 0;
@@ -199,15 +201,17 @@ TEST_CASE("coopdyn inverse without arguments writes the default task with the do
   CHECK(r.err.empty());
   CHECK(entries(dir) == std::vector<std::string>{"inverse.csv"});
   const Csv csv = readCsv(dir / "inverse.csv");
-  const std::vector<std::string> first = {
-      "t",          "x_M",        "y_M",        "phi",        "beta_1",     "alpha_11",  "alpha_21",  "beta_2",
-      "alpha_12",   "alpha_22",   "dalpha_11",  "dalpha_21",  "dalpha_12",  "dalpha_22", "ddalpha_11",
-      "ddalpha_21", "ddalpha_12", "ddalpha_22", "tau_11",     "tau_21",     "tau_12",    "tau_22",
-      "v",          "omega",      "lambda_1",   "lambda_2",   "lambda_3",   "lambda_4",  "lambda_5",  "E"};
+  const std::vector<std::string> first = {"t",          "x_M",        "y_M",        "phi",       "beta_1",
+                                          "alpha_11",   "alpha_21",   "beta_2",     "alpha_12",  "alpha_22",
+                                          "dalpha_11",  "dalpha_21",  "dalpha_12",  "dalpha_22", "ddalpha_11",
+                                          "ddalpha_21", "ddalpha_12", "ddalpha_22", "tau_11",    "tau_21",
+                                          "tau_12",     "tau_22",     "v",          "omega",     "lambda_1",
+                                          "lambda_2",   "lambda_3",   "lambda_4",   "lambda_5",  "E"};
   REQUIRE(csv.header.size() >= first.size());
   CHECK(std::vector<std::string>(csv.header.begin(), csv.header.begin() + first.size()) == first);
   REQUIRE(csv.rows.size() == 20001);
-  for (std::size_t k = 0; k < csv.rows.size(); ++k) REQUIRE(csv.rows[k][0] == static_cast<double>(k) / 1000.0);
+  for (std::size_t k = 0; k < csv.rows.size(); ++k)
+    REQUIRE(csv.rows[k][0] == static_cast<double>(k) / 1000.0);
   // The embedded default task: from rest to 0.4 m/s and back to rest, an S turn.
   CHECK(csv.at(0, "v") == 0.0);
   CHECK(csv.at(20000, "v") == 0.0);
@@ -234,7 +238,8 @@ TEST_CASE("the CSV's torques recomputed from its own state columns agree with th
   }
 }
 
-TEST_CASE("the CSV's velocity columns are the rates of its angle columns, accelerations of velocities", "[cli]") {
+TEST_CASE("the CSV's velocity columns are the rates of its angle columns, accelerations of velocities",
+          "[cli]") {
   SECTION("default task at 1 kHz") {
     const fs::path dir = workDir("fd_default");
     REQUIRE(run(dir, "inverse --out a.csv").code == 0);
@@ -283,7 +288,8 @@ TEST_CASE("bad input: one-line error naming the problem, non-zero exit, no CSV l
       {"non-physical parameter in config", "l1 = 0\n", "--config c.toml", "parameter l1"},
       {"negative mass", "", "--m1 -1", "parameter m1"},
       {"tandem turning on the spot", "", "--v_segments 5,0 --omega_segments 2,0.5,3,0", "tandem"},
-      {"tandem turning while reversing through zero", "", "--v_initial 0.3 --v_segments 4,-0.3 --omega_initial 0.2 --omega_segments 4,0.2", "90 deg"},
+      {"tandem turning while reversing through zero", "",
+       "--v_initial 0.3 --v_segments 4,-0.3 --omega_initial 0.2 --omega_segments 4,0.2", "90 deg"},
       {"zero duration", "", "--duration 0", "duration"},
       {"negative duration", "", "--duration -2", "duration"},
       {"zero rate", "", "--rate 0", "rate"},
@@ -292,7 +298,8 @@ TEST_CASE("bad input: one-line error naming the problem, non-zero exit, no CSV l
       {"non-positive segment duration", "", "--omega_segments 0,0.1", "duration"},
       {"unknown formation", "", "--formation sideways", "formation"},
       {"missing config file", "", "--config nothere.toml", "nothere.toml"},
-      {"unwritable output path", "", "--out /nonexistent-coopdyn-dir/x.csv", "/nonexistent-coopdyn-dir/x.csv"},
+      {"unwritable output path", "", "--out /nonexistent-coopdyn-dir/x.csv",
+       "/nonexistent-coopdyn-dir/x.csv"},
       {"output path is a directory", "", "--out sub", "sub"},
   };
   for (const Case& c : cases) {

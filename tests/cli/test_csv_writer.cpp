@@ -2,7 +2,6 @@
 // that appear whole or not at all.
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +20,8 @@ TEST_CASE("CSV numbers are formatted exactly as printf's %.17g and read back to 
   std::mt19937_64 rng(20211204u);
   std::uniform_int_distribution<unsigned long long> bits;
   std::uniform_real_distribution<double> plain(-100.0, 100.0);
-  const double specials[] = {0.0, -0.0, 1.0, 0.1, 1e-5, 1e-4, 1e16, 1e17, 5e-324, 1.7976931348623157e308, 0.4};
+  const double specials[] = {0.0, -0.0, 1.0, 0.1, 1e-5, 1e-4, 1e16, 1e17, 5e-324, 1.7976931348623157e308,
+                             0.4};
   const auto check = [](double x) {
     char ref[64];
     std::snprintf(ref, sizeof ref, "%.17g", x);

@@ -4,9 +4,8 @@
 // allocation-free.
 
 #define EIGEN_RUNTIME_NO_MALLOC
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "coopdyn/coopdyn.hpp"
@@ -78,7 +77,8 @@ TEST_CASE("task lambda satisfies all nine equations M q_ddot + C q_dot = Q + J^T
   }
 }
 
-TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus rolling resistance", "[dynamics]") {
+TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus rolling resistance",
+          "[dynamics]") {
   const Parameters p = Parameters::defaults();
   for (const Task& task : {Task::defaultTask(), abreastTask()}) {
     const Trajectory tr(p, task);

@@ -3,9 +3,8 @@
 // closed-form circular arc, a fine Simpson quadrature, the model's own
 // q_dot = D(q) q_N_dot, and the geometry of the attachment points.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -14,6 +13,7 @@
 #include "coopdyn/coopdyn.hpp"
 // After Eigen/Core (from coopdyn.hpp): the AutoDiff module needs it first.
 #include <unsupported/Eigen/AutoDiff>
+
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
@@ -97,8 +97,8 @@ Task variedTask(Formation f) {
 
 // ------------------------------------------------------------------ profiles
 
-TEMPLATE_TEST_CASE("smoothstep has zero first and second derivatives at both ends and integral 1/2", "[profile]",
-                   double, float) {
+TEMPLATE_TEST_CASE("smoothstep has zero first and second derivatives at both ends and integral 1/2",
+                   "[profile]", double, float) {
   const ProfileSampleT<TestType> s0 = smoothstep(TestType(0)), s1 = smoothstep(TestType(1));
   CHECK(s0.value == TestType(0));
   CHECK(s1.value == TestType(1));
@@ -218,8 +218,8 @@ TEST_CASE("a straight run's position is the closed-form integral of the speed", 
 
 TEST_CASE("two quadrature resolutions agree to 1e-10 m over the default task", "[path]") {
   const Task task = Task::defaultTask();
-  const Path coarse(task.v, task.omega, 0.0, 0.0, 0.0, 20.0);          // knots at most 0.05 s apart
-  const Path fine(task.v, task.omega, 0.0, 0.0, 0.0, 20.0, 0.002);     // knots at most 0.002 s apart
+  const Path coarse(task.v, task.omega, 0.0, 0.0, 0.0, 20.0);       // knots at most 0.05 s apart
+  const Path fine(task.v, task.omega, 0.0, 0.0, 0.0, 20.0, 0.002);  // knots at most 0.002 s apart
   double worst = 0;
   for (int i = 0; i <= 20000; i += 7) {
     const double t = 1e-3 * i;
@@ -238,7 +238,8 @@ TEST_CASE("two quadrature resolutions agree to 1e-10 m over the default task", "
 
 // ---------------------------------------------------------------- formations
 
-TEST_CASE("the default task: 20 s from rest to 0.4 m/s, left then right by 90 degrees, back to rest", "[task]") {
+TEST_CASE("the default task: 20 s from rest to 0.4 m/s, left then right by 90 degrees, back to rest",
+          "[task]") {
   const Task task = Task::defaultTask();
   CHECK(task.duration == 20.0);
   CHECK(task.formation == Formation::kTandem);
@@ -343,7 +344,8 @@ TEST_CASE("the rigid-beam residual equals the slip and stretch of the attachment
   CHECK(nonzero > 190);  // random motions are far from rigid-beam kinematics
 }
 
-TEST_CASE("the tandem steering angle is atan(l omega / 2 v) and the robots' speed v / cos(delta)", "[formation]") {
+TEST_CASE("the tandem steering angle is atan(l omega / 2 v) and the robots' speed v / cos(delta)",
+          "[formation]") {
   const Parameters p = Parameters::defaults();
   const Trajectory tr(p, Task::defaultTask());
   for (double t = 3.5; t < 16.0; t += 0.25) {
@@ -437,7 +439,8 @@ TEST_CASE("autodiff in time of q(t) and q_N_dot(t) gives D(q) q_N_dot and q_N_dd
   }
 }
 
-TEST_CASE("wheel angles and M's position are the integrals of their rates (independent Simpson rule)", "[formation]") {
+TEST_CASE("wheel angles and M's position are the integrals of their rates (independent Simpson rule)",
+          "[formation]") {
   const Parameters p = Parameters::defaults();
   for (const Formation f : {Formation::kTandem, Formation::kAbreast}) {
     Task task = variedTask(f);
