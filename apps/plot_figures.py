@@ -5,9 +5,9 @@
     /usr/bin/python3 apps/plot_figures.py inverse.csv --config inverse.toml --outdir figures
 
 Writes, in --outdir:
-  fig4_task.png        Fig. 4: v(t); omega(t); the path of M; the initial setting of robots and beam
-  fig5_wheels.png      Fig. 5: wheel angular velocities; wheel angular accelerations
-  fig6_formation.png   Fig. 6: the formation along the path at 2 Hz, to scale; the four torques
+  fig4.png   Fig. 4: v(t); omega(t); the path of M; the initial setting of robots and beam
+  fig5.png   Fig. 5: wheel angular velocities; wheel angular accelerations
+  fig6.png   Fig. 6: the formation along the path at 2 Hz, to scale; the four torques
 
 The geometry (l, l1, r, l2) comes from --config (a file written by
 --save-config) or the documented defaults. Each robot is drawn to scale as
@@ -175,9 +175,9 @@ def main(argv):
     d = read_csv(args.csv)
     g = read_geometry(args.config)
     os.makedirs(args.outdir, exist_ok=True)
-    figure4(d, g, os.path.join(args.outdir, "fig4_task.png"))
-    figure5(d, os.path.join(args.outdir, "fig5_wheels.png"))
-    figure6(d, g, os.path.join(args.outdir, "fig6_formation.png"))
+    figure4(d, g, os.path.join(args.outdir, "fig4.png"))
+    figure5(d, os.path.join(args.outdir, "fig5.png"))
+    figure6(d, g, os.path.join(args.outdir, "fig6.png"))
     return 0
 
 

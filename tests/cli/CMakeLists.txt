@@ -5,7 +5,7 @@ if(TARGET coopdyn_app)
                                               COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
   add_dependencies(test_cli coopdyn_app)
 
-  coopdyn_add_test(test_csv_writer SOURCES test_csv_writer.cpp LIBRARIES coopdyn_cli LABELS cli)
+  coopdyn_add_test(test_csv_writer SOURCES test_csv_writer.cpp LIBRARIES coopdyn_cli_common LABELS cli)
   target_compile_definitions(test_csv_writer PRIVATE COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 endif()
 
@@ -19,7 +19,7 @@ if(TARGET coopdyn_app AND EXISTS /usr/bin/python3)
              COMMAND sh -c "rm -rf '${plot_dir}' && mkdir -p '${plot_dir}' && cd '${plot_dir}' && \
 '$<TARGET_FILE:coopdyn_app>' inverse --rate 50 --save-config c.toml --out a.csv && \
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/apps/plot_figures.py' a.csv --config c.toml --outdir figs && \
-test -s figs/fig4_task.png && test -s figs/fig5_wheels.png && test -s figs/fig6_formation.png")
+test -s figs/fig4.png && test -s figs/fig5.png && test -s figs/fig6.png")
     set_tests_properties("cli: plot_figures.py writes Fig. 4, 5 and 6 as PNG" PROPERTIES LABELS cli TIMEOUT 120)
   endif()
 endif()
