@@ -29,6 +29,13 @@ if(COOPDYN_HAVE_PINOCCHIO)
                                                    COOPDYN_BENCH_PINOCCHIO_VERSION="${pinocchio_VERSION}")
 endif()
 
+# Whole-task figures, with the task headers and the CVODE integrator.
+if(TARGET coopdyn::integrator AND EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/task.hpp)
+  target_sources(coopdyn_bench PRIVATE bench_task.cpp)
+  target_link_libraries(coopdyn_bench PRIVATE coopdyn::integrator)
+  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_TASK)
+endif()
+
 # CI builds the benchmarks and runs each once, briefly, so they cannot rot
 # (libbenchmark 1.7 takes --benchmark_min_time in seconds, without a unit).
 if(COOPDYN_BUILD_TESTS)

@@ -72,23 +72,23 @@ void registerCore() {
   });
   add("D_dot/generic_dynamic",
       [&p](const State& s) -> MatrixXd { return dyn::kinematicMatrixDerivative(p, s.qX, s.qN_dotX); });
-  add("J/closed_form", [&p](const State& s) -> ConstraintJacobian { return coopdyn::constraintJacobian(p, s.q); });
+  add("J/closed_form",
+      [&p](const State& s) -> ConstraintJacobian { return coopdyn::constraintJacobian(p, s.q); });
   add("J/generic_dynamic", [&p](const State& s) -> MatrixXd { return dyn::constraintJacobian(p, s.qX); });
   add("M/closed_form", [&p](const State& s) -> GeneralizedMatrix { return coopdyn::massMatrix(p, s.q); });
   add("M/generic_dynamic", [&p](const State& s) -> MatrixXd { return dyn::massMatrix(p, s.qX); });
-  add("C_q_dot/closed_form", [&p](const State& s) -> Configuration {
-    return coopdyn::coriolisMatrix(p, s.q, s.q_dot) * s.q_dot;
-  });
+  add("C_q_dot/closed_form",
+      [&p](const State& s) -> Configuration { return coopdyn::coriolisMatrix(p, s.q, s.q_dot) * s.q_dot; });
   add("C_q_dot/generic_dynamic",
       [&p](const State& s) -> VectorXd { return dyn::coriolisMatrix(p, s.qX, s.q_dotX) * s.q_dotX; });
 
-  add("M_N/closed_form", [&p](const State& s) -> WheelMatrix { return coopdyn::projectedMassMatrix(p, s.q); });
+  add("M_N/closed_form",
+      [&p](const State& s) -> WheelMatrix { return coopdyn::projectedMassMatrix(p, s.q); });
   add("M_N/generic_dynamic", [&p](const State& s) -> MatrixXd { return dyn::projectedMassMatrix(p, s.qX); });
   add("M_N/generic_fixed",
       [&p](const State& s) -> WheelMatrix { return coopdyn::reference::projectedMassMatrix(p, s.q); });
-  add("C_N/closed_form", [&p](const State& s) -> WheelMatrix {
-    return coopdyn::projectedCoriolisMatrix(p, s.q, s.qN_dot);
-  });
+  add("C_N/closed_form",
+      [&p](const State& s) -> WheelMatrix { return coopdyn::projectedCoriolisMatrix(p, s.q, s.qN_dot); });
   add("C_N/generic_dynamic",
       [&p](const State& s) -> MatrixXd { return dyn::projectedCoriolisMatrix(p, s.qX, s.qN_dotX); });
   add("C_N/generic_fixed", [&p](const State& s) -> WheelMatrix {
@@ -109,24 +109,18 @@ void registerCore() {
   add("Q_N/generic_fixed", [&p](const State& s) -> WheelVector {
     return fix::projectedGeneralizedForces(p, s.q, s.qN_dot, s.tau);
   });
-  add("inverse_dynamics/closed_form", [&p](const State& s) -> WheelVector {
-    return coopdyn::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot);
-  });
-  add("inverse_dynamics/generic_dynamic", [&p](const State& s) -> VectorXd {
-    return dyn::inverseDynamics(p, s.qX, s.qN_dotX, s.qN_ddotX);
-  });
-  add("inverse_dynamics/generic_fixed", [&p](const State& s) -> WheelVector {
-    return fix::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot);
-  });
-  add("forward_dynamics/closed_form", [&p](const State& s) -> WheelVector {
-    return coopdyn::forwardDynamics(p, s.q, s.qN_dot, s.tau);
-  });
-  add("forward_dynamics/generic_dynamic", [&p](const State& s) -> VectorXd {
-    return dyn::forwardDynamics(p, s.qX, s.qN_dotX, s.tauX);
-  });
-  add("forward_dynamics/generic_fixed", [&p](const State& s) -> WheelVector {
-    return fix::forwardDynamics(p, s.q, s.qN_dot, s.tau);
-  });
+  add("inverse_dynamics/closed_form",
+      [&p](const State& s) -> WheelVector { return coopdyn::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot); });
+  add("inverse_dynamics/generic_dynamic",
+      [&p](const State& s) -> VectorXd { return dyn::inverseDynamics(p, s.qX, s.qN_dotX, s.qN_ddotX); });
+  add("inverse_dynamics/generic_fixed",
+      [&p](const State& s) -> WheelVector { return fix::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot); });
+  add("forward_dynamics/closed_form",
+      [&p](const State& s) -> WheelVector { return coopdyn::forwardDynamics(p, s.q, s.qN_dot, s.tau); });
+  add("forward_dynamics/generic_dynamic",
+      [&p](const State& s) -> VectorXd { return dyn::forwardDynamics(p, s.qX, s.qN_dotX, s.tauX); });
+  add("forward_dynamics/generic_fixed",
+      [&p](const State& s) -> WheelVector { return fix::forwardDynamics(p, s.q, s.qN_dot, s.tau); });
   // The integrator's right-hand side uses the smooth resistance (tanh),
   // which costs four tanh calls more than the exact sign.
   add("forward_dynamics_tanh/closed_form", [&p](const State& s) -> WheelVector {

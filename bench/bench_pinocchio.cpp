@@ -25,8 +25,8 @@ using coopdyn::WheelVector;
 const coopdyn_pinocchio::Peer& peer() {
   static const coopdyn_pinocchio::Peer instance([] {
     const coopdyn::Parameters& p = benchParameters();
-    return coopdyn_pinocchio::BodyParameters{p.m0, p.m1, p.m11, p.I0z, p.Iz1, p.Iz11,
-                                             p.Ix11, p.r, p.l, p.l1, p.l2};
+    return coopdyn_pinocchio::BodyParameters{p.m0,   p.m1, p.m11, p.I0z, p.Iz1, p.Iz11,
+                                             p.Ix11, p.r,  p.l,   p.l1,  p.l2};
   }());
   return instance;
 }

@@ -66,7 +66,8 @@ class Check {
   void report(const char* what, double error) {
     worst_ = std::max(worst_, error);
     if (!(error <= tolerance_)) {
-      if (ok_) std::fprintf(stderr, "coopdyn_bench: %s: relative error %.3g > %.1g\n", what, error, tolerance_);
+      if (ok_)
+        std::fprintf(stderr, "coopdyn_bench: %s: relative error %.3g > %.1g\n", what, error, tolerance_);
       ok_ = false;
     }
   }

@@ -16,9 +16,9 @@
 namespace coopdyn_bench {
 namespace dynamic {
 
+using coopdyn::Parameters;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using coopdyn::Parameters;
 
 inline MatrixXd kinematicMatrix(const Parameters& p, const VectorXd& q) {
   const double c1 = std::cos(q(3)), s1 = std::sin(q(3));
@@ -138,7 +138,8 @@ inline VectorXd inverseDynamics(const Parameters& p, const VectorXd& q, const Ve
 
 inline VectorXd forwardDynamics(const Parameters& p, const VectorXd& q, const VectorXd& qN_dot,
                                 const VectorXd& tau) {
-  const VectorXd rhs = projectedGeneralizedForces(p, q, qN_dot, tau) - projectedCoriolisMatrix(p, q, qN_dot) * qN_dot;
+  const VectorXd rhs =
+      projectedGeneralizedForces(p, q, qN_dot, tau) - projectedCoriolisMatrix(p, q, qN_dot) * qN_dot;
   return projectedMassMatrix(p, q).llt().solve(rhs);
 }
 

@@ -46,12 +46,14 @@ inline WheelVector forwardDynamics(const Parameters& p, const Configuration& q, 
 }
 
 /// lambda by least squares, (J J^T) lambda = J (M q_ddot + C q_dot - Q).
-inline ConstraintVector constraintForces(const Parameters& p, const Configuration& q, const WheelVector& qN_dot,
-                                         const WheelVector& qN_ddot, const WheelVector& tau) {
+inline ConstraintVector constraintForces(const Parameters& p, const Configuration& q,
+                                         const WheelVector& qN_dot, const WheelVector& qN_ddot,
+                                         const WheelVector& tau) {
   const KinematicMatrix D = coopdyn::kinematicMatrix(p, q);
   const Configuration q_dot = D * qN_dot;
   const Configuration q_ddot = D * qN_ddot + coopdyn::kinematicMatrixDerivative(p, q, qN_dot) * qN_dot;
-  const Configuration residual = coopdyn::massMatrix(p, q) * q_ddot + coopdyn::coriolisMatrix(p, q, q_dot) * q_dot -
+  const Configuration residual = coopdyn::massMatrix(p, q) * q_ddot +
+                                 coopdyn::coriolisMatrix(p, q, q_dot) * q_dot -
                                  coopdyn::generalizedForces(p, qN_dot, tau);
   const ConstraintJacobian J = coopdyn::constraintJacobian(p, q);
   const Eigen::Matrix<double, 5, 5> JJt = J * J.transpose();

@@ -15,7 +15,14 @@
 # another one, meets coopdyn's in a program.
 
 set(COOPDYN_PINOCCHIO_PEER_DIR "${CMAKE_CURRENT_LIST_DIR}")
-set(COOPDYN_PINOCCHIO_PREFIX "${PROJECT_SOURCE_DIR}/build/pyvenv"
+# The default follows scripts/install-deps.sh: $ENV{COOPDYN_PINOCCHIO_PREFIX}
+# if set, else build/pyvenv in the source tree.
+if(DEFINED ENV{COOPDYN_PINOCCHIO_PREFIX})
+  set(_coopdyn_pin_default "$ENV{COOPDYN_PINOCCHIO_PREFIX}")
+else()
+  set(_coopdyn_pin_default "${PROJECT_SOURCE_DIR}/build/pyvenv")
+endif()
+set(COOPDYN_PINOCCHIO_PREFIX "${_coopdyn_pin_default}"
     CACHE PATH "Where Pinocchio is installed: a cmeel.prefix, a venv or a pip --target directory")
 
 macro(coopdyn_find_pinocchio)

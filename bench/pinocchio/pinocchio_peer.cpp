@@ -66,25 +66,23 @@ struct Peer::Impl {
     const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     // Only the vertical inertia enters planar motion; the others are set
     // to plausible values and never excited.
-    const pinocchio::JointIndex beam =
-        m.addJoint(0, pinocchio::JointModelPlanar(), SE3::Identity(), "beam");
+    const pinocchio::JointIndex beam = m.addJoint(0, pinocchio::JointModelPlanar(), SE3::Identity(), "beam");
     m.appendBodyToJoint(beam, Inertia(p.m0, origin, Eigen::Vector3d(1e-3, p.I0z, p.I0z).asDiagonal()),
                         SE3::Identity());
     for (int j = 0; j < 2; ++j) {
       const double side = j == 0 ? 1.0 : -1.0;
       const SE3 atA(Eigen::Matrix3d::Identity(), Eigen::Vector3d(side * p.l / 2, 0, 0));
-      const pinocchio::JointIndex robot = m.addJoint(beam, pinocchio::JointModelRZ(), atA,
-                                                     j == 0 ? "robot1" : "robot2");
-      m.appendBodyToJoint(robot,
-                          Inertia(p.m1, Eigen::Vector3d(-p.l2, 0, 0),
-                                  Eigen::Vector3d(p.Iz1, p.Iz1, p.Iz1).asDiagonal()),
-                          SE3::Identity());
+      const pinocchio::JointIndex robot =
+          m.addJoint(beam, pinocchio::JointModelRZ(), atA, j == 0 ? "robot1" : "robot2");
+      m.appendBodyToJoint(
+          robot,
+          Inertia(p.m1, Eigen::Vector3d(-p.l2, 0, 0), Eigen::Vector3d(p.Iz1, p.Iz1, p.Iz1).asDiagonal()),
+          SE3::Identity());
       for (int i = 0; i < 2; ++i) {
         const double lateral = i == 0 ? -p.l1 : p.l1;  // wheel 1 right, wheel 2 left
         const SE3 axle(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, lateral, 0));
-        const pinocchio::JointIndex wheel =
-            m.addJoint(robot, pinocchio::JointModelRY(), axle,
-                       "wheel" + std::to_string(i + 1) + std::to_string(j + 1));
+        const pinocchio::JointIndex wheel = m.addJoint(
+            robot, pinocchio::JointModelRY(), axle, "wheel" + std::to_string(i + 1) + std::to_string(j + 1));
         m.appendBodyToJoint(wheel,
                             Inertia(p.m11, origin, Eigen::Vector3d(p.Ix11, p.Iz11, p.Ix11).asDiagonal()),
                             SE3::Identity());
@@ -105,8 +103,8 @@ struct Peer::Impl {
   static Vector9 velocity(const Vector10& qp, const Eigen::Map<const Vector9>& qd) {
     const double c = qp(2), s = qp(3);
     Vector9 v;
-    v << c * qd(kX) + s * qd(kY), -s * qd(kX) + c * qd(kY), qd(kPhi), qd(kBeta1) - qd(kPhi), qd(4),
-        qd(5), qd(kBeta2) - qd(kPhi), qd(7), qd(8);
+    v << c * qd(kX) + s * qd(kY), -s * qd(kX) + c * qd(kY), qd(kPhi), qd(kBeta1) - qd(kPhi), qd(4), qd(5),
+        qd(kBeta2) - qd(kPhi), qd(7), qd(8);
     return v;
   }
 
@@ -228,8 +226,7 @@ void Peer::projectedBiasRnea(const double* q, const double* qN_dot, double* h) c
   hOut = P.transpose() * pinocchio::rnea(impl_->model, impl_->data, qp, v, a);
 }
 
-void Peer::projectedForces(const double* q, const double* qN_dot, const double* qN_ddot,
-                           double* QN) const {
+void Peer::projectedForces(const double* q, const double* qN_dot, const double* qN_ddot, double* QN) const {
   const Eigen::Map<const Vector4> w(qN_dot);
   const Vector10 qp = Impl::configuration(Eigen::Map<const Vector9>(q));
   const Matrix94 P = impl_->projection(qp);

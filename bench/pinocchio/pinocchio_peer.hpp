@@ -48,15 +48,12 @@ class Peer {
   /// C_N q_N_dot (4) by one RNEA call with the acceleration (G D)_dot q_N_dot.
   void projectedBiasRnea(const double* q, const double* qN_dot, double* h) const;
   /// M_N q_N_ddot + C_N q_N_dot (4) by CRBA and nonLinearEffects.
-  void projectedForces(const double* q, const double* qN_dot, const double* qN_ddot,
-                       double* QN) const;
+  void projectedForces(const double* q, const double* qN_dot, const double* qN_ddot, double* QN) const;
   /// M_N q_N_ddot + C_N q_N_dot (4) by one RNEA call.
-  void projectedForcesRnea(const double* q, const double* qN_dot, const double* qN_ddot,
-                           double* QN) const;
+  void projectedForcesRnea(const double* q, const double* qN_dot, const double* qN_ddot, double* QN) const;
   /// q_N_ddot (4) with M_N q_N_ddot = QN - C_N q_N_dot: CRBA, nonLinearEffects
   /// and an LLT of M_N.
-  void projectedAccelerations(const double* q, const double* qN_dot, const double* QN,
-                              double* qN_ddot) const;
+  void projectedAccelerations(const double* q, const double* qN_dot, const double* QN, double* qN_ddot) const;
 
  private:
   struct Impl;

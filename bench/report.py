@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Prints the table of medians and ratios of a coopdyn_bench JSON run.
+
+Usage: bench/report.py RUN.json [--markdown]
+
+Rows are evaluations, columns the variants of bench/bench_main.cpp: closed
+form, generic dynamic-size, generic fixed-size and Pinocchio (the faster of
+CRBA + nonLinearEffects and RNEA, marked). Times are medians over the
+repetitions of the CPU time per evaluation, in ns; ratios are variant time /
+closed-form time. The header gives the CPU, compiler, flags and build type;
+a non-Release build is flagged loudly. Targets (issue 5) are checked at the
+end; they are measured, never asserted by a test.
+"""
+import json
+import os
+import platform
+import sys
+
+ORDER = [
+    "D", "D_dot", "J", "M", "C_q_dot", "M_N", "C_N", "C_N_qN_dot", "Q_N",
+    "inverse_dynamics", "forward_dynamics", "forward_dynamics_tanh", "lambda", "energy",
+]
+LABELS = {
+    "D": "D", "D_dot": "D_dot", "J": "J", "M": "M (9x9)", "C_q_dot": "C q_dot (9)",
+    "M_N": "M_N", "C_N": "C_N", "C_N_qN_dot": "C_N qN_dot", "Q_N": "Q_N",
+    "inverse_dynamics": "inverse dynamics", "forward_dynamics": "forward dynamics",
+    "forward_dynamics_tanh": "forward dyn. (tanh resistance)", "lambda": "lambda",
+    "energy": "energy",
+}
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def load(path):
+    with open(path) as f:
+        run = json.load(f)
+    medians, counters = {}, {}
+    for b in run["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        name = b.get("run_name", b["name"])
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        medians[name] = b["cpu_time"] * scale
+        extra = {k: v for k, v in b.items() if k not in (
+            "name", "run_name", "run_type", "aggregate_name", "aggregate_unit", "repetitions",
+            "repetition_index", "threads", "iterations", "real_time", "cpu_time", "time_unit",
+            "family_index", "per_family_instance_index", "error_occurred", "error_message")}
+        if extra:
+            counters[name] = extra
+    return run["context"], medians, counters
+
+
+def fmt_time(ns):
+    if ns is None:
+        return "-"
+    if ns >= 1e6:
+        return f"{ns / 1e6:.2f} ms"
+    if ns >= 1e4:
+        return f"{ns / 1e3:.1f} us"
+    return f"{ns:.1f} ns"
+
+
+def fmt_ratio(x):
+    return "-" if x is None else f"{x:.1f}x"
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    ctx, med, counters = load(argv[1])
+    reps = ctx.get("coopdyn_repetitions", "?")
+    build = ctx.get("coopdyn_build_type", "?")
+    out = []
+    out.append("coopdyn benchmarks: medians of CPU time per evaluation")
+    out.append(f"  CPU       : {cpu_model()} ({ctx.get('num_cpus')} cores at {ctx.get('mhz_per_cpu')} MHz)"
+               f", load average at start {', '.join(f'{x:.2f}' for x in ctx.get('load_avg', []))}")
+    out.append(f"  compiler  : {ctx.get('coopdyn_compiler')}, flags '{ctx.get('coopdyn_cxx_flags', '').strip()}'"
+               f", build type {build}")
+    out.append(f"  libraries : Eigen {ctx.get('coopdyn_eigen')}, Pinocchio {ctx.get('coopdyn_pinocchio')}"
+               f", Google Benchmark (its own build: {ctx.get('library_build_type')})")
+    out.append(f"  run       : {ctx.get('date')} on {ctx.get('host_name')}")
+    if build != "Release":
+        out.append("")
+        out.append("  !!!!! WARNING: NOT A RELEASE BUILD (%s): THESE TIMINGS SAY NOTHING ABOUT COOPDYN !!!!!" % build)
+    out.append("")
+    header = ["evaluation", "closed form", "generic dynamic", "generic fixed", "Pinocchio",
+              "dyn : closed", "fixed : closed", "Pinocchio : closed"]
+    rows = []
+    ratios = {}
+    for ev in ORDER:
+        closed = med.get(f"{ev}/closed_form")
+        if closed is None:
+            continue
+        dyn = med.get(f"{ev}/generic_dynamic")
+        fix = med.get(f"{ev}/generic_fixed")
+        pins = [(med[k], tag) for k, tag in ((f"{ev}/pinocchio", ""), (f"{ev}/pinocchio_rnea", " (RNEA)"))
+                if k in med]
+        pin, pin_tag = min(pins) if pins else (None, "")
+        r = lambda x: None if x is None else x / closed
+        ratios[ev] = (r(dyn), r(fix), r(pin))
+        rows.append([LABELS[ev], fmt_time(closed), fmt_time(dyn), fmt_time(fix),
+                     fmt_time(pin) + pin_tag if pin is not None else "-",
+                     fmt_ratio(r(dyn)), fmt_ratio(r(fix)), fmt_ratio(r(pin))])
+    markdown = "--markdown" in argv
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    if markdown:
+        out.append("| " + " | ".join(header) + " |")
+        out.append("|" + "|".join(" --- " if i == 0 else " ---: " for i in range(len(header))) + "|")
+        for row in rows:
+            out.append("| " + " | ".join(row) + " |")
+    else:
+        line = lambda cells: "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                                      for i, (c, w) in enumerate(zip(cells, widths)))
+        out.append(line(header))
+        out.append(line(["-" * w for w in widths]))
+        for row in rows:
+            out.append(line(row))
+
+    # What bounds the closed forms.
+    out.append("")
+    sc1, sc2, ft = med.get("sincos/1_pair"), med.get("sincos/2_pairs"), med.get("FormationTerms/closed_form")
+    out.append(f"sin/cos: one sincos pair {fmt_time(sc1)}, two pairs {fmt_time(sc2)} "
+               f"(FormationTerms needs two, D two); FormationTerms {fmt_time(ft)}; "
+               f"loop overhead {fmt_time(med.get('loop/overhead'))}")
+
+    # Whole-task figures, when bench_task.cpp was built.
+    if any(k.startswith("task/") for k in med):
+        out.append("")
+        out.append("whole task (the default task, 20 s):")
+        for k, what in (("task/inverse_dynamics_20000", "inverse dynamics, 20000 samples (kinematics given)"),
+                        ("task/torques_20000", "kinematics + inverse dynamics, 20000 samples"),
+                        ("task/evaluate_20000", "full trajectory point (+ lambda, E, ...), 20000 samples")):
+            if k in med:
+                out.append(f"  {what:<58} {fmt_time(med[k]):>10}  ({fmt_time(med[k] / 20000)} per sample)")
+        sim = med.get("task/forward_simulation")
+        plant, torque = med.get("task/rhs_plant"), med.get("task/rhs_torque")
+        if sim is not None:
+            c = counters.get("task/forward_simulation", {})
+            steps, rhs = c.get("steps", 0), c.get("rhs_calls", 0)
+            out.append(f"  {'forward simulation with CVODE (Adams, defaults)':<58} {fmt_time(sim):>10}  "
+                       f"({steps:.0f} steps, {rhs:.0f} right-hand sides, "
+                       f"{c.get('error_test_failures', 0):.0f} error-test failures)")
+            if steps:
+                out.append(f"  {'  cost per step':<58} {fmt_time(sim / steps):>10}  "
+                           f"({rhs / steps:.2f} right-hand sides per step)")
+            if plant is not None and torque is not None and steps:
+                one = plant + torque
+                share = rhs * one / sim
+                out.append(f"  {'  one right-hand side: plant + task torques':<58} {fmt_time(one):>10}  "
+                           f"(plant {fmt_time(plant)}, torque callable {fmt_time(torque)})")
+                out.append(f"  {'  right-hand sides / whole run':<58} {100 * share:>9.0f} %  "
+                           f"(CVODE's own work: {fmt_time((sim - rhs * one) / steps)} per step)")
+
+    # Targets of issue 5: measured here, never asserted in a test.
+    out.append("")
+    out.append("targets (issue 5):")
+
+    def target(what, value, limit, unit, better="<="):
+        if value is None:
+            out.append(f"  {what}: not measured")
+            return
+        ok = value <= limit if better == "<=" else value >= limit
+        gap = "" if ok else (f" (gap {value - limit:.1f} {unit})" if better == "<=" else
+                             f" (gap: {limit / value:.2f}x short)")
+        out.append(f"  {what}: {value:.1f} {unit} {better} {limit} {unit}: {'met' if ok else 'MISSED' + gap}")
+
+    target("inverse dynamics", med.get("inverse_dynamics/closed_form"), 60, "ns")
+    target("forward dynamics", med.get("forward_dynamics/closed_form"), 100, "ns")
+    out.append("  (10x targets for the projected evaluations; D, D_dot, J, M and C q_dot have no generic")
+    out.append("   product to beat: their 'generic dynamic' is the same entries in an Eigen::MatrixXd)")
+    for ev in ORDER:
+        if ev not in ratios or ev in ("D", "D_dot", "J", "M", "C_q_dot", "forward_dynamics_tanh"):
+            continue
+        dyn, _, pin = ratios[ev]
+        if dyn is not None:
+            target(f"{LABELS[ev]}: generic dynamic / closed", dyn, 10, "x", ">=")
+        if pin is not None:
+            target(f"{LABELS[ev]}: Pinocchio / closed", pin, 10, "x", ">=")
+    print("\n".join(out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
