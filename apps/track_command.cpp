@@ -8,14 +8,13 @@
 // No options: adaptive Slotine-Li on the default task, every parameter 20 %
 // wrong, beam mass estimate 0 kg, each wheel 0.2 rad and 1 rad/s ahead.
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
@@ -52,7 +51,8 @@ std::vector<std::string> trackColumns() {
   for (const char* name : dynamicParameterNames()) c.push_back(std::string("theta_hat_") + name);
   // Extras after the columns: the truth, the headings and V.
   for (const char* name : dynamicParameterNames()) c.push_back(std::string("theta_") + name);
-  for (const char* name : {"phi_ref", "beta_1_ref", "beta_2_ref", "phi", "beta_1", "beta_2", "V"}) c.push_back(name);
+  for (const char* name : {"phi_ref", "beta_1_ref", "beta_2_ref", "phi", "beta_1", "beta_2", "V"})
+    c.push_back(name);
   return c;
 }
 
@@ -118,8 +118,8 @@ void runTrack(TrackOptions& o) {
   if (!o.quiet) {
     const double half = 0.5 * task.duration;
     const TrackingSummary s = summarizeTracking(result.samples, half);
-    std::printf("coopdyn track: %s, %zu samples over [0, %g] s to %s\n", o.controller.c_str(), result.samples.size(),
-                task.duration, o.out.c_str());
+    std::printf("coopdyn track: %s, %zu samples over [0, %g] s to %s\n", o.controller.c_str(),
+                result.samples.size(), task.duration, o.out.c_str());
     std::printf("  wheel-angle error over t >= %g s: RMS %.3g rad, max %.3g rad\n", half, s.rmsAngleError,
                 s.maxAngleError);
     std::printf("  M ends %.4g m from the reference (non-holonomic: the transient's rolled distance stays)\n",
@@ -150,8 +150,12 @@ void addTrackCommand(CLI::App& app) {
       ->check(CLI::IsMember({"computed-torque", "slotine-li", "adaptive-slotine-li"}))
       ->capture_default_str()
       ->group(g);
-  sub->add_option("--ct_kp", t.kp, "computed torque: K_p (1/s^2), every wheel")->capture_default_str()->group(g);
-  sub->add_option("--ct_kd", t.kd, "computed torque: K_d (1/s), every wheel")->capture_default_str()->group(g);
+  sub->add_option("--ct_kp", t.kp, "computed torque: K_p (1/s^2), every wheel")
+      ->capture_default_str()
+      ->group(g);
+  sub->add_option("--ct_kd", t.kd, "computed torque: K_d (1/s), every wheel")
+      ->capture_default_str()
+      ->group(g);
   sub->add_option("--sl_lambda", t.lambda, "Slotine-Li (both): Lambda (1/s), s = e_dot + Lambda e")
       ->capture_default_str()
       ->group(g);
@@ -178,8 +182,12 @@ void addTrackCommand(CLI::App& app) {
       ->check(CLI::IsMember({"adams", "bdf"}))
       ->capture_default_str()
       ->group(g);
-  sub->add_option("--rtol", t.integrator.relative_tolerance, "CVODE relative tolerance")->capture_default_str()->group(g);
-  sub->add_option("--atol", t.integrator.absolute_tolerance, "CVODE absolute tolerance")->capture_default_str()->group(g);
+  sub->add_option("--rtol", t.integrator.relative_tolerance, "CVODE relative tolerance")
+      ->capture_default_str()
+      ->group(g);
+  sub->add_option("--atol", t.integrator.absolute_tolerance, "CVODE absolute tolerance")
+      ->capture_default_str()
+      ->group(g);
   sub->add_option("--resistance_width", t.integrator.resistance_width,
                   "the plant's rolling-resistance regularisation tanh(w / width) (rad/s), 0 = exact sign")
       ->capture_default_str()

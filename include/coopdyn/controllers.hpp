@@ -138,13 +138,11 @@ class ComputedTorqueT {
   /// Wheel torques tau (4, N m) at state (q (9), q_N_dot (4, rad/s)) for
   /// the reference ref. Allocation-free.
   template <typename DerivedQ, typename DerivedV>
-  WheelVectorT<Scalar> torque(const Eigen::MatrixBase<DerivedQ>& q,
-                              const Eigen::MatrixBase<DerivedV>& qN_dot,
+  WheelVectorT<Scalar> torque(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& qN_dot,
                               const WheelReferenceT<Scalar>& ref) const {
     const WheelVectorT<Scalar> e = wheelAngles(q) - ref.qN;
     const WheelVectorT<Scalar> e_dot = qN_dot - ref.qN_dot;
-    const WheelVectorT<Scalar> command =
-        ref.qN_ddot - kd_.cwiseProduct(e_dot) - kp_.cwiseProduct(e);
+    const WheelVectorT<Scalar> command = ref.qN_ddot - kd_.cwiseProduct(e_dot) - kp_.cwiseProduct(e);
     return inverseDynamics(model_, q, qN_dot, command, width_);
   }
 
@@ -173,8 +171,7 @@ struct SlidingTermsT {
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 SlidingTermsT<Scalar> slidingTerms(const Eigen::MatrixBase<DerivedQ>& q,
                                    const Eigen::MatrixBase<DerivedV>& qN_dot,
-                                   const WheelReferenceT<Scalar>& ref,
-                                   const WheelVectorT<Scalar>& lambda) {
+                                   const WheelReferenceT<Scalar>& ref, const WheelVectorT<Scalar>& lambda) {
   const WheelVectorT<Scalar> e = wheelAngles(q) - ref.qN;
   const WheelVectorT<Scalar> e_dot = qN_dot - ref.qN_dot;
   SlidingTermsT<Scalar> t;
@@ -208,16 +205,14 @@ class SlotineLiT {
   /// Wheel torques tau (4, N m) at state (q (9), q_N_dot (4, rad/s)).
   /// Allocation-free.
   template <typename DerivedQ, typename DerivedV>
-  WheelVectorT<Scalar> torque(const Eigen::MatrixBase<DerivedQ>& q,
-                              const Eigen::MatrixBase<DerivedV>& qN_dot,
+  WheelVectorT<Scalar> torque(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& qN_dot,
                               const WheelReferenceT<Scalar>& ref) const {
     const SlidingTermsT<Scalar> t = slidingTerms(q, qN_dot, ref, lambda_);
     const FormationTerms<Scalar> terms(model_, q);
     const WheelVectorT<Scalar> nu = robotVelocities(model_, qN_dot);
     const WheelVectorT<Scalar> f = robotInertia(model_, terms) * robotVelocities(model_, t.qNr_ddot) +
                                    robotCoriolis(terms, nu) * robotVelocities(model_, t.qNr_dot);
-    return wheelForces(model_, f) + rollingResistanceTorque(model_, qN_dot, width_) -
-           kD_.cwiseProduct(t.s);
+    return wheelForces(model_, f) + rollingResistanceTorque(model_, qN_dot, width_) - kD_.cwiseProduct(t.s);
   }
 
   /// The controller's (possibly wrong) model of the formation.
@@ -239,7 +234,7 @@ class AdaptiveSlotineLiT {
  public:
   /// The controller's output at one instant.
   struct Output {
-    WheelVectorT<Scalar> tau;                 ///< wheel torques (4, N m)
+    WheelVectorT<Scalar> tau;                ///< wheel torques (4, N m)
     DynamicParametersT<Scalar> thetaHatDot;  ///< adaptation rate (10, theta's units per s)
   };
 
@@ -270,12 +265,10 @@ class AdaptiveSlotineLiT {
   /// the current estimate theta_hat (10). Allocation-free.
   template <typename DerivedQ, typename DerivedV, typename DerivedT>
   Output evaluate(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& qN_dot,
-                  const WheelReferenceT<Scalar>& ref,
-                  const Eigen::MatrixBase<DerivedT>& theta_hat) const {
+                  const WheelReferenceT<Scalar>& ref, const Eigen::MatrixBase<DerivedT>& theta_hat) const {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedT, kNumDynamicParameters);
     const SlidingTermsT<Scalar> t = slidingTerms(q, qN_dot, ref, lambda_);
-    const RegressorT<Scalar> Y =
-        referenceRegressor(geometry_, q, qN_dot, t.qNr_dot, t.qNr_ddot, width_);
+    const RegressorT<Scalar> Y = referenceRegressor(geometry_, q, qN_dot, t.qNr_dot, t.qNr_ddot, width_);
     Output out;
     out.tau = Y * theta_hat - kD_.cwiseProduct(t.s);
     out.thetaHatDot = -gamma_.cwiseProduct(Y.transpose() * t.s);

@@ -39,8 +39,7 @@ using PlantState = PlantStateT<double>;
 /// @param tau wheel torques (4, N m)
 /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
 template <typename Scalar, typename DerivedX, typename DerivedT>
-PlantStateT<Scalar> plantStateDerivative(const ParametersT<Scalar>& p,
-                                         const Eigen::MatrixBase<DerivedX>& x,
+PlantStateT<Scalar> plantStateDerivative(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedX>& x,
                                          const Eigen::MatrixBase<DerivedT>& tau,
                                          const Scalar& width = Scalar(0)) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedX, kPlantStateSize);
@@ -56,9 +55,9 @@ PlantStateT<Scalar> plantStateDerivative(const ParametersT<Scalar>& p,
 /// The linearisation of x_dot = f(x, tau) at (x, tau).
 template <typename Scalar>
 struct LinearizationT {
-  PlantStateT<Scalar> f;         ///< f(x, tau) (13)
-  PlantStateMatrixT<Scalar> A;   ///< df/dx (13x13)
-  PlantInputMatrixT<Scalar> B;   ///< df/dtau (13x4; rad/s^2 per N m in the last 4 rows)
+  PlantStateT<Scalar> f;        ///< f(x, tau) (13)
+  PlantStateMatrixT<Scalar> A;  ///< df/dx (13x13)
+  PlantInputMatrixT<Scalar> B;  ///< df/dtau (13x4; rad/s^2 per N m in the last 4 rows)
 };
 using Linearization = LinearizationT<double>;
 
@@ -69,8 +68,7 @@ using Linearization = LinearizationT<double>;
 /// @param tau wheel torques (4, N m)
 /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
 template <typename Scalar, typename DerivedX, typename DerivedT>
-LinearizationT<Scalar> linearizeDynamics(const ParametersT<Scalar>& p,
-                                         const Eigen::MatrixBase<DerivedX>& x,
+LinearizationT<Scalar> linearizeDynamics(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedX>& x,
                                          const Eigen::MatrixBase<DerivedT>& tau,
                                          const Scalar& width = Scalar(0)) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedX, kPlantStateSize);

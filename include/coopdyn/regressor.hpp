@@ -87,8 +87,8 @@ DynamicParametersT<Scalar> dynamicParameters(const ParametersT<Scalar>& p) {
   theta(kThetaMu) = p.m1 * p.l2;
   theta(kThetaMuL) = p.m1 * p.l2 * p.l / Scalar(2);
   theta(kThetaBeam) = p.I0z / Scalar(4) + p.l * p.l * (p.m1 / Scalar(8) + p.m11 / Scalar(4));
-  theta(kThetaHeading) = p.m1 * p.l2 * p.l2 + Scalar(2) * p.m11 * p.l1 * p.l1 + p.Iz1 +
-                         Scalar(2) * p.Ix11 + spin * p.l1 * p.l1;
+  theta(kThetaHeading) =
+      p.m1 * p.l2 * p.l2 + Scalar(2) * p.m11 * p.l1 * p.l1 + p.Iz1 + Scalar(2) * p.Ix11 + spin * p.l1 * p.l1;
   for (int i = 0; i < kNumWheels; ++i) theta(kThetaResistance11 + i) = p.N(i) * p.f(i);
   return theta;
 }
@@ -109,10 +109,8 @@ DynamicParametersT<Scalar> dynamicParameters(const ParametersT<Scalar>& p) {
 /// @param qNr_dot reference wheel speeds (4, rad/s)
 /// @param qNr_ddot reference wheel accelerations (4, rad/s^2)
 /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
-template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedR,
-          typename DerivedA>
-RegressorT<Scalar> referenceRegressor(const ParametersT<Scalar>& p,
-                                      const Eigen::MatrixBase<DerivedQ>& q,
+template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedR, typename DerivedA>
+RegressorT<Scalar> referenceRegressor(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                                       const Eigen::MatrixBase<DerivedV>& qN_dot,
                                       const Eigen::MatrixBase<DerivedR>& qNr_dot,
                                       const Eigen::MatrixBase<DerivedA>& qNr_ddot,
@@ -138,8 +136,8 @@ RegressorT<Scalar> referenceRegressor(const ParametersT<Scalar>& p,
   Eigen::Matrix<Scalar, 4, 6> Yr;
   // halfMass: translation of both robots (K00, K22, K02) and the
   // sin(beta_1 - beta_2) Coriolis coupling.
-  Yr.col(kThetaHalfMass) << nd(0) + cD * nd(2) + sD * w2 * nr(2), zero,
-      cD * nd(0) + nd(2) - sD * w1 * nr(0), zero;
+  Yr.col(kThetaHalfMass) << nd(0) + cD * nd(2) + sD * w2 * nr(2), zero, cD * nd(0) + nd(2) - sD * w1 * nr(0),
+      zero;
   // spin: the wheels' reflected inertia in each robot's translation.
   Yr.col(kThetaSpin) << nd(0), zero, nd(2), zero;
   // mu = m1 l2: the frames' offset mass centres.
@@ -178,8 +176,7 @@ RegressorT<Scalar> referenceRegressor(const ParametersT<Scalar>& p,
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedA>
 RegressorT<Scalar> regressor(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                              const Eigen::MatrixBase<DerivedV>& qN_dot,
-                             const Eigen::MatrixBase<DerivedA>& qN_ddot,
-                             const Scalar& width = Scalar(0)) {
+                             const Eigen::MatrixBase<DerivedA>& qN_ddot, const Scalar& width = Scalar(0)) {
   return referenceRegressor(p, q, qN_dot, qN_dot, qN_ddot, width);
 }
 

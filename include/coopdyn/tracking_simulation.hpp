@@ -39,9 +39,12 @@ enum class TrackingController { kComputedTorque, kSlotineLi, kAdaptiveSlotineLi 
 /// "computed-torque", "slotine-li" or "adaptive-slotine-li".
 inline const char* trackingControllerName(TrackingController c) {
   switch (c) {
-    case TrackingController::kComputedTorque: return "computed-torque";
-    case TrackingController::kSlotineLi: return "slotine-li";
-    case TrackingController::kAdaptiveSlotineLi: return "adaptive-slotine-li";
+    case TrackingController::kComputedTorque:
+      return "computed-torque";
+    case TrackingController::kSlotineLi:
+      return "slotine-li";
+    case TrackingController::kAdaptiveSlotineLi:
+      return "adaptive-slotine-li";
   }
   return "?";
 }
@@ -63,10 +66,10 @@ inline TrackingController parseTrackingController(const std::string& name) {
 /// RMS on the default task.
 struct TrackingOptions {
   TrackingController controller = TrackingController::kAdaptiveSlotineLi;
-  double kp = 900.0;    ///< computed torque K_p (1/s^2), every wheel
-  double kd = 60.0;     ///< computed torque K_d (1/s): critically damped at 30 rad/s
-  double lambda = 20.0; ///< Slotine-Li Lambda (1/s)
-  double kD = 10.0;     ///< Slotine-Li K_D (N m s/rad)
+  double kp = 900.0;     ///< computed torque K_p (1/s^2), every wheel
+  double kd = 60.0;      ///< computed torque K_d (1/s): critically damped at 30 rad/s
+  double lambda = 20.0;  ///< Slotine-Li Lambda (1/s)
+  double kD = 10.0;      ///< Slotine-Li K_D (N m s/rad)
   /// Adaptation gain: Gamma = gamma diag(theta_scale_k^2), theta_scale_k =
   /// |theta_k| of the controller's wrong model before the beam-mass override
   /// (1 in theta's unit where that is 0). gamma in 1/(J s).
@@ -100,7 +103,8 @@ struct TrackingOptions {
   void validate() const {
     const auto positive = [](const char* name, double v) {
       if (!std::isfinite(v) || !(v > 0.0)) {
-        throw Error(std::string("tracking option ") + name + " = " + std::to_string(v) + " must be finite and > 0");
+        throw Error(std::string("tracking option ") + name + " = " + std::to_string(v) +
+                    " must be finite and > 0");
       }
     };
     positive("kp", kp);
@@ -110,7 +114,8 @@ struct TrackingOptions {
     positive("gamma", gamma);
     positive("rate", rate);
     if (!std::isfinite(parameterError) || parameterError < 0.0 || parameterError >= 1.0) {
-      throw Error("tracking option parameter_error = " + std::to_string(parameterError) + " must be in [0, 1)");
+      throw Error("tracking option parameter_error = " + std::to_string(parameterError) +
+                  " must be in [0, 1)");
     }
     if (!std::isnan(beamMassEstimate) && !(std::isfinite(beamMassEstimate) && beamMassEstimate >= 0.0)) {
       throw Error("tracking option beam_mass_estimate = " + std::to_string(beamMassEstimate) +
@@ -128,13 +133,13 @@ struct TrackingOptions {
 
 /// One output sample of a closed-loop run.
 struct TrackingSample {
-  double t = 0.0;               ///< time (s)
-  Configuration qRef;           ///< reference q (9)
-  WheelVector qNDotRef;         ///< reference wheel speeds (4, rad/s)
-  Configuration q;              ///< the run's q (9)
-  WheelVector qNDot;            ///< the run's wheel speeds (4, rad/s)
-  WheelVector tau;              ///< the controller's torques (4, N m)
-  DynamicParameters thetaHat;   ///< the adaptive estimate, or theta of a fixed model (10)
+  double t = 0.0;              ///< time (s)
+  Configuration qRef;          ///< reference q (9)
+  WheelVector qNDotRef;        ///< reference wheel speeds (4, rad/s)
+  Configuration q;             ///< the run's q (9)
+  WheelVector qNDot;           ///< the run's wheel speeds (4, rad/s)
+  WheelVector tau;             ///< the controller's torques (4, N m)
+  DynamicParameters thetaHat;  ///< the adaptive estimate, or theta of a fixed model (10)
   /// V = s^T M_N s / 2 + theta_err^T Gamma^-1 theta_err / 2 (J) for the
   /// adaptive controller; s^T M_N s / 2 for the others.
   double lyapunov = 0.0;
@@ -166,8 +171,8 @@ inline Parameters trackingModel(const Parameters& p, const TrackingOptions& o, b
 inline TrackingResult simulateTracking(const Parameters& p, const Task& task, const TrackingOptions& o) {
   o.validate();
   p.validate();
-  const double width = std::isnan(o.controllerResistanceWidth) ? o.integrator.resistance_width
-                                                               : o.controllerResistanceWidth;
+  const double width =
+      std::isnan(o.controllerResistanceWidth) ? o.integrator.resistance_width : o.controllerResistanceWidth;
   const Trajectory trajectory(p, task, o.integrator.resistance_width);
   const auto reference = [&trajectory](double t) {
     const FormationState s = trajectory.kinematics(t);
@@ -195,13 +200,19 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
       case TrackingController::kComputedTorque: {
         const ComputedTorque ct(model, WheelVector::Constant(o.kp), WheelVector::Constant(o.kd), width);
         return ForwardSimulator(
-            p, [ct, reference](double t, const Configuration& q, const WheelVector& u) { return ct.torque(q, u, reference(t)); },
+            p,
+            [ct, reference](double t, const Configuration& q, const WheelVector& u) {
+              return ct.torque(q, u, reference(t));
+            },
             o.integrator);
       }
       case TrackingController::kSlotineLi: {
         const SlotineLi sl(model, lambda, kD, width);
         return ForwardSimulator(
-            p, [sl, reference](double t, const Configuration& q, const WheelVector& u) { return sl.torque(q, u, reference(t)); },
+            p,
+            [sl, reference](double t, const Configuration& q, const WheelVector& u) {
+              return sl.torque(q, u, reference(t));
+            },
             o.integrator);
       }
       case TrackingController::kAdaptiveSlotineLi:
@@ -210,7 +221,8 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
             p,
             [adaptiveController, reference](double t, const Configuration& q, const WheelVector& u,
                                             const ControllerState& z, ControllerState& z_dot) {
-              const AdaptiveSlotineLi::Output out = adaptiveController.evaluate(q, u, reference(t), DynamicParameters(z));
+              const AdaptiveSlotineLi::Output out =
+                  adaptiveController.evaluate(q, u, reference(t), DynamicParameters(z));
               z_dot = out.thetaHatDot;
               return out.tau;
             },
@@ -283,7 +295,9 @@ inline TrackingSummary summarizeTracking(const std::vector<TrackingSample>& samp
   long count = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const TrackingSample& s = samples[k];
-    if (k > 0) out.largestLyapunovIncrease = std::max(out.largestLyapunovIncrease, s.lyapunov - samples[k - 1].lyapunov);
+    if (k > 0)
+      out.largestLyapunovIncrease =
+          std::max(out.largestLyapunovIncrease, s.lyapunov - samples[k - 1].lyapunov);
     if (s.t < from) continue;
     const WheelVector e = wheelAngles(s.q) - wheelAngles(s.qRef);
     sum += e.squaredNorm();

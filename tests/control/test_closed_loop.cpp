@@ -57,8 +57,8 @@ TEST_CASE("adaptive Slotine-Li tracks the default task from a 0 kg beam estimate
   const TrackingSummary s = summarizeTracking(r.samples, 10.0);
   const double V0 = r.samples.front().lyapunov;
   INFO("RMS " << s.rmsAngleError << " rad, max " << s.maxAngleError << " rad; V(0) " << V0 << " J, V(end) "
-              << r.samples.back().lyapunov << " J, largest increase between samples " << s.largestLyapunovIncrease
-              << " J; steps " << r.statistics.steps);
+              << r.samples.back().lyapunov << " J, largest increase between samples "
+              << s.largestLyapunovIncrease << " J; steps " << r.statistics.steps);
   CHECK(s.rmsAngleError < kRmsBound);
   checkNonHolonomicOffset(r, s);
   // The estimate starts with m0 = 0: halfMass 2.5 kg below the truth.

@@ -30,8 +30,8 @@ struct NoMalloc {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("controllers, regressor and linearisation do not allocate", "[allocation][control]", double,
-                   float) {
+TEMPLATE_TEST_CASE("controllers, regressor and linearisation do not allocate", "[allocation][control]",
+                   double, float) {
   using S = TestType;
   coopdyn_test::RandomModel rng(41);
   const ParametersT<S> p = rng.parameters().cast<S>();

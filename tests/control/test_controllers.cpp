@@ -73,8 +73,7 @@ TEST_CASE("Slotine-Li with an exact model imposes M_N s_dot + C_N s + K_D s = 0"
     const SlidingTerms t = slidingTerms(q, u, ref, lambda);
     // Generic products as the independent reference.
     const WheelVector residual = reference::projectedMassMatrix(p, q) * (a - t.qNr_ddot) +
-                                 reference::projectedCoriolisMatrix(p, q, u) * t.s +
-                                 kD.cwiseProduct(t.s);
+                                 reference::projectedCoriolisMatrix(p, q, u) * t.s + kD.cwiseProduct(t.s);
     worst = std::max(worst, residual.norm() / tau.norm());
   }
   INFO("worst residual / |tau| " << worst);
@@ -168,10 +167,10 @@ TEST_CASE("mistuned parameters are 20 % off everywhere but in r and l1", "[contr
   const auto off = [](double wrong, double right) { return std::abs(wrong / right - 1.0); };
   CHECK(m.r == p.r);
   CHECK(m.l1 == p.l1);
-  for (const auto& pair : {std::make_pair(m.m0, p.m0), std::make_pair(m.m1, p.m1), std::make_pair(m.m11, p.m11),
-                           std::make_pair(m.I0z, p.I0z), std::make_pair(m.Iz1, p.Iz1),
-                           std::make_pair(m.Iz11, p.Iz11), std::make_pair(m.Ix11, p.Ix11),
-                           std::make_pair(m.l, p.l), std::make_pair(m.l2, p.l2)}) {
+  for (const auto& pair :
+       {std::make_pair(m.m0, p.m0), std::make_pair(m.m1, p.m1), std::make_pair(m.m11, p.m11),
+        std::make_pair(m.I0z, p.I0z), std::make_pair(m.Iz1, p.Iz1), std::make_pair(m.Iz11, p.Iz11),
+        std::make_pair(m.Ix11, p.Ix11), std::make_pair(m.l, p.l), std::make_pair(m.l2, p.l2)}) {
     CHECK(off(pair.first, pair.second) == Approx(0.2).epsilon(1e-12));
   }
   for (int i = 0; i < 4; ++i) {

@@ -36,8 +36,7 @@ Eigen::VectorXd stackedSingularValues(RandomModel& rng, const Parameters& p, int
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("Y(q, qN_dot, qN_ddot) theta equals the inverse dynamics", "[regressor]", double,
-                   float) {
+TEMPLATE_TEST_CASE("Y(q, qN_dot, qN_ddot) theta equals the inverse dynamics", "[regressor]", double, float) {
   using S = TestType;
   RandomModel rng;
   const double tol = coopdyn_test::Tolerance<S>::relative;
@@ -56,8 +55,7 @@ TEMPLATE_TEST_CASE("Y(q, qN_dot, qN_ddot) theta equals the inverse dynamics", "[
   CHECK(worst < tol);
 }
 
-TEST_CASE("the reference form is M_N qNr_ddot + C_N(q, qN_dot) qNr_dot + N f sign(qN_dot)",
-          "[regressor]") {
+TEST_CASE("the reference form is M_N qNr_ddot + C_N(q, qN_dot) qNr_dot + N f sign(qN_dot)", "[regressor]") {
   // Independent reference: the generic products D^T M D and D^T (M D_dot + C D).
   RandomModel rng(7);
   double worst = 0.0;
