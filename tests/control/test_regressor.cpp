@@ -9,6 +9,7 @@
 #include "coopdyn/reference_dynamics.hpp"
 #include "coopdyn/regressor.hpp"
 #include "coopdyn/rolling_resistance.hpp"
+#include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
@@ -134,4 +135,35 @@ TEST_CASE("theta of the defaults has the documented values", "[regressor]") {
             .epsilon(1e-15));
   for (int i = 0; i < 4; ++i) CHECK(theta(kThetaResistance11 + i) == Approx(p.N(i) * 0.001).epsilon(1e-15));
   CHECK(std::string(dynamicParameterNames()[kThetaMuL]) == "muL");
+}
+
+TEST_CASE("Y theta and the inverse dynamics agree in value and in their q-derivatives (autodiff)",
+          "[regressor][autodiff]") {
+  // Through an autodiff scalar seeded on q: the nine partial derivatives of
+  // Y(q, ...) theta and of inverseDynamics(q, ...) must agree too.
+  using AD = coopdyn_test::Grad9AD;
+  RandomModel rng(13);
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const Parameters p = rng.parameters();
+    const ParametersT<AD> pa = p.cast<AD>();
+    const Eigen::Matrix<AD, 9, 1> q = coopdyn_test::independent9(rng.configuration());
+    WheelVectorT<AD> u, a;
+    const WheelVector ud = rng.wheelSpeeds(), ad = rng.wheelAccelerations();
+    for (int i = 0; i < 4; ++i) {
+      u(i) = AD(ud(i), Eigen::Matrix<double, 9, 1>::Zero());
+      a(i) = AD(ad(i), Eigen::Matrix<double, 9, 1>::Zero());
+    }
+    const WheelVectorT<AD> tau = inverseDynamics(pa, q, u, a, AD(0.05));
+    const WheelVectorT<AD> y = regressor(pa, q, u, a, AD(0.05)) * dynamicParameters(pa);
+    Eigen::Matrix<double, 4, 9> dTau, dY;
+    for (int i = 0; i < 4; ++i) {
+      dTau.row(i) = tau(i).derivatives().transpose();
+      dY.row(i) = y(i).derivatives().transpose();
+    }
+    worst = std::max(worst, relativeError(dY, dTau, 1e-9));
+    worst = std::max(worst, relativeError(coopdyn_test::valueOf(y), coopdyn_test::valueOf(tau)));
+  }
+  INFO("worst relative error " << worst);
+  CHECK(worst < 1e-12);
 }
