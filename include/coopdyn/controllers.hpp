@@ -28,7 +28,10 @@
 /// speed: the resistance then cancels pointwise in Y theta, and V stays
 /// continuous and non-increasing even where sign() jumps. A controller whose
 /// width differs from the plant's leaves a residual s^T N f (sign_plant -
-/// sign_model) that can make V grow near zero wheel speed.
+/// sign_model) that can make V grow near zero wheel speed (on the default
+/// task, a 10 times wider tanh in the controller lets V rise by 1e-6 J), and
+/// an exact sign in the controller against a regularised plant chatters where
+/// a wheel passes through rest (CVODE then stops with CV_TOO_MUCH_WORK).
 
 #include <cmath>
 #include <string>

@@ -87,10 +87,13 @@ struct TrackingOptions {
   /// takes the plant's integrator.resistance_width. Another value breaks the
   /// exact cancellation of the resistance in the adaptive loop (controllers.hpp).
   double controllerResistanceWidth = std::numeric_limits<double>::quiet_NaN();
-  /// CVODE settings. BDF: K_D / Iz11-sized modes make the loop stiff for
-  /// Adams (some 150 000 steps against 6 000). The controllers' rolling-
-  /// resistance width is the plant's, integrator.resistance_width, so the
-  /// adaptive loop's V is exactly non-increasing (controllers.hpp).
+  /// CVODE settings. BDF: K_D over the smallest wheel-space inertia (the
+  /// wheel-spin mode, Iz11) makes the loop stiff for Adams (default run at
+  /// 1e-10: about 95 000 Adams steps against 3 500 BDF steps). The
+  /// controllers' rolling-resistance width is the plant's,
+  /// integrator.resistance_width, unless controllerResistanceWidth says
+  /// otherwise, so the adaptive loop's V is exactly non-increasing
+  /// (controllers.hpp).
   IntegratorOptions integrator = [] {
     IntegratorOptions o;
     o.method = IntegrationMethod::kBdf;
