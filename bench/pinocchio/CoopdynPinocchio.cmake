@@ -39,6 +39,9 @@ macro(coopdyn_find_pinocchio)
   # Pinocchio's config finds Boost, coal and urdfdom with find_dependency,
   # which looks in CMAKE_PREFIX_PATH (directory scope: bench/ or tests/pinocchio/).
   list(APPEND CMAKE_PREFIX_PATH ${_coopdyn_pin_hints})
+  # CMake 3.25's FindBoost does not know cmeel's Boost 1.90 and would warn
+  # once per component; the components Pinocchio asks for are found all the same.
+  set(Boost_NO_WARN_NEW_VERSIONS ON)
   find_package(pinocchio CONFIG QUIET HINTS ${_coopdyn_pin_hints})
   if(pinocchio_FOUND AND TARGET pinocchio::pinocchio_headers)
     set(COOPDYN_HAVE_PINOCCHIO TRUE)
