@@ -49,15 +49,15 @@ ParameterOptions::ParameterOptions() : p_(Parameters::defaults()) {}
 void ParameterOptions::add(CLI::App& app) {
   const std::string g = "Parameters";
   const auto opt = [&](const char* name, double& x, const char* help) {
-    app.add_option(std::string("--") + name, x, help)->capture_default_str()->group(g);
+    return app.add_option(std::string("--") + name, x, help)->capture_default_str()->group(g);
   };
   opt("m0", p_.m0, "beam mass (kg)");
   opt("m1", p_.m1, "robot frame mass (kg)");
   opt("m11", p_.m11, "drive-wheel mass (kg)");
-  opt("I0z", p_.I0z, "beam inertia about the vertical through M (kg m^2)");
+  I0zOption_ = opt("I0z", p_.I0z, "beam inertia about the vertical through M (kg m^2); default m0 l^2/12");
   opt("Iz1", p_.Iz1, "frame inertia about its vertical mass-centre axis (kg m^2)");
-  opt("Iz11", p_.Iz11, "wheel inertia about its axle (kg m^2)");
-  opt("Ix11", p_.Ix11, "wheel inertia about a vertical diameter (kg m^2)");
+  Iz11Option_ = opt("Iz11", p_.Iz11, "wheel inertia about its axle (kg m^2); default m11 r^2/2");
+  Ix11Option_ = opt("Ix11", p_.Ix11, "wheel inertia about a vertical diameter (kg m^2); default m11 r^2/4");
   opt("r", p_.r, "wheel radius (m)");
   opt("l", p_.l, "distance A_1 A_2 between the beam's attachment points (m)");
   opt("l1", p_.l1, "half the track of a robot (m)");
@@ -74,6 +74,10 @@ void ParameterOptions::add(CLI::App& app) {
 
 Parameters ParameterOptions::resolve() const {
   Parameters p = p_;
+  const auto given = [](const CLI::Option* o) { return o != nullptr && o->count() > 0; };
+  if (!given(I0zOption_)) p.I0z = p.m0 * p.l * p.l / 12.0;
+  if (!given(Iz11Option_)) p.Iz11 = p.m11 * p.r * p.r / 2.0;
+  if (!given(Ix11Option_)) p.Ix11 = p.m11 * p.r * p.r / 4.0;
   const double N = p.staticWheelLoad();
   for (int i = 0; i < 4; ++i) {
     if (nOptions_[i] == nullptr || nOptions_[i]->count() == 0) p.N(i) = N;

@@ -54,8 +54,11 @@ class ConfigWriter {
 /// Options for every physical parameter, named with the paper's symbols:
 /// --m0 --m1 --m11 --I0z --Iz1 --Iz11 --Ix11 --r --l --l1 --l2
 /// --f_11 --f_21 --f_12 --f_22 --N_11 --N_21 --N_12 --N_22 (SI units).
-/// Defaults: Parameters::defaults() (docs/model.md). N_ij not given is the
-/// static load g (m0/2 + m1 + 2 m11)/2 of the resolved masses.
+/// Defaults: Parameters::defaults() (docs/model.md). The defaults that
+/// docs/model.md defines by formulas follow the resolved values unless given:
+/// I0z = m0 l^2/12, Iz11 = m11 r^2/2, Ix11 = m11 r^2/4 and N_ij the static
+/// load g (m0/2 + m1 + 2 m11)/2, so that --m0 20 alone gives a consistent
+/// 20 kg beam.
 class ParameterOptions {
  public:
   ParameterOptions();
@@ -69,6 +72,9 @@ class ParameterOptions {
  private:
   Parameters p_;
   std::array<CLI::Option*, 4> nOptions_{};
+  CLI::Option* I0zOption_ = nullptr;
+  CLI::Option* Iz11Option_ = nullptr;
+  CLI::Option* Ix11Option_ = nullptr;
 };
 
 /// Options for the task:

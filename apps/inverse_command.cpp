@@ -3,8 +3,10 @@
 // q_N_ddot; eq. 4.4 the wheel torques; eq. 3.13 the constraint forces. One
 // CSV row per sample at --rate.
 
+#include <cmath>
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@ struct InverseOptions {
   TaskOptions task;
   ConfigFileOptions config;
   std::string out = "inverse.csv";
+  double resistanceWidth = 0.0;  // rad/s; 0 = the model's exact sign
 };
 
 /// The CSV columns: the 22 of issue 3 in their order, then the extras.
@@ -43,7 +46,13 @@ void runInverse(const InverseOptions& o) {
   const Parameters p = o.params.resolve();
   const Task task = o.task.resolve();
   const double rate = o.task.rate();
-  const Trajectory trajectory(p, task);
+  if (!std::isfinite(o.resistanceWidth) || o.resistanceWidth < 0.0) {
+    std::ostringstream value;
+    value.precision(17);
+    value << "= " << o.resistanceWidth << " must be finite and >= 0 (rad/s)";
+    throw ParameterError("resistance_width", value.str());
+  }
+  const Trajectory trajectory(p, task, o.resistanceWidth);
   const long n = trajectory.sampleCount(rate);
 
   // Both outputs are complete before either appears (temporary files, then rename).
@@ -74,6 +83,7 @@ void runInverse(const InverseOptions& o) {
     config.comment("Run again with: coopdyn inverse --config <this file> --out <file.csv>");
     ParameterOptions::save(config, p);
     TaskOptions::save(config, task, rate);
+    config.set("resistance_width", o.resistanceWidth);
     config.write(o.config.savePath());
   }
   csv.commit();
@@ -89,6 +99,10 @@ void addInverseCommand(CLI::App& app) {
   o->task.add(*sub);
   o->config.add(*sub);
   sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
+  sub->add_option("--resistance_width", o->resistanceWidth,
+                  "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "
+                  "Give coopdyn simulate's width (default 0.01) to get torques it reproduces open loop")
+      ->capture_default_str();
   sub->callback([o] { runInverse(*o); });
 }
 

@@ -186,6 +186,8 @@ Parameters customParameters() {
   p.l1 = 0.2;
   p.l2 = -0.03;
   p.Iz11 = 0.003;
+  p.I0z = p.m0 * p.l * p.l / 12.0;  // derived from m0 and l when not given
+  p.Ix11 = p.m11 * p.r * p.r / 4.0;  // derived from m11 and r when not given
   p.f(kWheel21) = 0.003;
   p.setStaticWheelLoads();
   p.N(kWheel12) = 50;
@@ -287,6 +289,7 @@ TEST_CASE("bad input: one-line error naming the problem, non-zero exit, no CSV l
       {"non-physical parameter", "", "--r -0.1", "parameter r"},
       {"non-physical parameter in config", "l1 = 0\n", "--config c.toml", "parameter l1"},
       {"negative mass", "", "--m1 -1", "parameter m1"},
+      {"negative resistance width", "", "--resistance_width -0.01", "resistance_width"},
       {"tandem turning on the spot", "", "--v_segments 5,0 --omega_segments 2,0.5,3,0", "tandem"},
       {"tandem turning while reversing through zero", "",
        "--v_initial 0.3 --v_segments 4,-0.3 --omega_initial 0.2 --omega_segments 4,0.2", "90 deg"},
@@ -316,6 +319,31 @@ TEST_CASE("bad input: one-line error naming the problem, non-zero exit, no CSV l
     CHECK(entries(dir) == before);  // no CSV, no temporary file
     CHECK(fs::is_empty(dir / "sub"));
   }
+}
+
+TEST_CASE("inertias and loads defined by formulas follow the given masses and lengths unless given",
+          "[cli]") {
+  const fs::path dir = workDir("derived");
+  REQUIRE(run(dir, "inverse --m0 20 --l 2 --m11 1 --r 0.1 --duration 1 --save-config c.toml --out a.csv").code ==
+          0);
+  REQUIRE(run(dir, "inverse --m0 20 --l 2 --m11 1 --r 0.1 --I0z 3 --Ix11 0.004 --duration 1 "
+                   "--save-config d.toml --out b.csv")
+              .code == 0);
+  const auto value = [&](const std::string& file, const std::string& key) {
+    std::ifstream in(dir / file);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind(key + " = ", 0) == 0) return std::strtod(line.c_str() + key.size() + 3, nullptr);
+    }
+    FAIL("no " << key << " in " << file);
+    return 0.0;
+  };
+  CHECK(value("c.toml", "I0z") == Approx(20.0 * 4.0 / 12.0).epsilon(1e-15));
+  CHECK(value("c.toml", "Iz11") == Approx(1.0 * 0.01 / 2.0).epsilon(1e-15));
+  CHECK(value("c.toml", "Ix11") == Approx(1.0 * 0.01 / 4.0).epsilon(1e-15));
+  CHECK(value("c.toml", "N_22") == Approx(9.80665 * (10.0 + 9.0 + 2.0) / 2.0).epsilon(1e-15));
+  CHECK(value("d.toml", "I0z") == 3.0);  // given values win
+  CHECK(value("d.toml", "Ix11") == 0.004);
+  CHECK(value("d.toml", "Iz11") == Approx(0.005).epsilon(1e-15));
 }
 
 TEST_CASE("coopdyn --help and coopdyn inverse --help succeed", "[cli]") {

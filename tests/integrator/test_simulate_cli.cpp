@@ -146,6 +146,14 @@ TEST_CASE("coopdyn simulate --torques interpolates a torque CSV", "[cli][simulat
   const Run r = runCoopdyn("simulate --torques cli_inverse.csv --out cli_from_inverse.csv");
   INFO(r.err);
   CHECK(r.code == 0);
+  // With the integrator's resistance law, `coopdyn inverse`'s torques reproduce its motion open loop.
+  REQUIRE(runCoopdyn("inverse --resistance_width 0.01 --out cli_inverse_smooth.csv").code == 0);
+  const Run s = runCoopdyn("simulate --torques cli_inverse_smooth.csv --out cli_from_inverse_smooth.csv");
+  INFO(s.err);
+  REQUIRE(s.code == 0);
+  const std::vector<double> e = deviation(readCsv("cli_from_inverse_smooth.csv"), 0.01);
+  CHECK(e[0] < 1e-6);
+  CHECK(e[1] < 1e-6);
 }
 
 TEST_CASE("coopdyn simulate --save-config then --config reproduces the output bit for bit",
