@@ -1,4 +1,4 @@
-# Google Benchmark microbenchmarks (bench/README.md). bench/run.sh builds
+# Google Benchmark microbenchmarks (bench/PERFORMANCE.md). bench/run.sh builds
 # them in Release, runs them with repetitions and prints the table.
 find_package(benchmark 1.7 CONFIG QUIET)
 if(NOT benchmark_FOUND)

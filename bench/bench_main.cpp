@@ -9,11 +9,9 @@
 // on the first states: a benchmark of a wrong formula would be worthless.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "bench_registry.hpp"
