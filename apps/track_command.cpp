@@ -49,7 +49,8 @@ std::vector<std::string> trackColumns() {
   for (const char* name : {"x_M_ref", "y_M_ref", "x_M", "y_M"}) c.push_back(name);
   for (const char* w : kWheelNames) c.push_back(std::string("tau_") + w);
   for (const char* name : dynamicParameterNames()) c.push_back(std::string("theta_hat_") + name);
-  // Extras after the columns: the truth, the headings and V.
+  // Extras after the columns: the truth, the headings and V (s^T M_N s / 2 for the
+  // fixed-model controllers, which have no theta_err term).
   for (const char* name : dynamicParameterNames()) c.push_back(std::string("theta_") + name);
   for (const char* name : {"phi_ref", "beta_1_ref", "beta_2_ref", "phi", "beta_1", "beta_2", "V"})
     c.push_back(name);
@@ -124,8 +125,15 @@ void runTrack(TrackOptions& o) {
                 s.maxAngleError);
     std::printf("  M ends %.4g m from the reference (non-holonomic: the transient's rolled distance stays)\n",
                 s.finalPositionError);
-    std::printf("  V: %.6g J at t = 0, %.6g J at the end; largest increase between samples %.3g J\n",
-                result.samples.front().lyapunov, result.samples.back().lyapunov, s.largestLyapunovIncrease);
+    if (tracking.controller == TrackingController::kAdaptiveSlotineLi) {
+      std::printf(
+          "  V = s^T M_N s / 2 + theta_err^T Gamma^-1 theta_err / 2: %.6g J at t = 0, %.6g J at the end; "
+          "largest increase between samples %.3g J\n",
+          result.samples.front().lyapunov, result.samples.back().lyapunov, s.largestLyapunovIncrease);
+    } else {
+      std::printf("  s^T M_N s / 2: %.6g J at t = 0, %.6g J at the end\n", result.samples.front().lyapunov,
+                  result.samples.back().lyapunov);
+    }
     std::printf("  CVODE %s, rtol %g: %ld steps, %ld rhs calls, %.3f s\n", o.method.c_str(),
                 tracking.integrator.relative_tolerance, result.statistics.steps,
                 result.statistics.rhs_evaluations + result.statistics.rhs_evaluations_for_jacobian, seconds);
