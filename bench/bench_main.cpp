@@ -125,7 +125,7 @@ void registerCore() {
     return coopdyn::forwardDynamics(p, s.q, s.qN_dot, s.tau, 0.05);
   });
   add("lambda/closed_form", [&p](const State& s) -> ConstraintVector {
-    return coopdyn::constraintForces(p, s.q, s.qN_dot, s.qN_ddot, s.tau_id);
+    return coopdyn::constraintForces(p, s.q, s.qN_dot, s.qN_ddot);
   });
   add("lambda/generic_dynamic", [&p](const State& s) -> VectorXd {
     return dyn::constraintForces(p, s.qX, s.qN_dotX, s.qN_ddotX, s.tau_idX);
@@ -173,7 +173,7 @@ bool checkCore() {
     const WheelVector acc = coopdyn::forwardDynamics(p, s.q, s.qN_dot, s.tau);
     check("forward dynamics dynamic", dyn::forwardDynamics(p, s.qX, s.qN_dotX, s.tauX), acc);
     check("forward dynamics fixed", fix::forwardDynamics(p, s.q, s.qN_dot, s.tau), acc);
-    const ConstraintVector lambda = coopdyn::constraintForces(p, s.q, s.qN_dot, s.qN_ddot, s.tau_id);
+    const ConstraintVector lambda = coopdyn::constraintForces(p, s.q, s.qN_dot, s.qN_ddot);
     check("lambda dynamic", dyn::constraintForces(p, s.qX, s.qN_dotX, s.qN_ddotX, s.tau_idX), lambda);
     check("lambda fixed", fix::constraintForces(p, s.q, s.qN_dot, s.qN_ddot, s.tau_id), lambda);
     const double E = coopdyn::projectedKineticEnergy(p, s.q, s.qN_dot);

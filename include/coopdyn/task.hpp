@@ -144,7 +144,7 @@ class TrajectoryT {
     const FormationStateT<Scalar>& s = out.state;
     out.q_dot = generalizedVelocity(p, s.q, s.qN_dot);
     out.tau = inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, width_);
-    out.lambda = constraintForces(p, s.q, s.qN_dot, s.qN_ddot, out.tau, width_);
+    out.lambda = constraintForces(p, s.q, s.qN_dot, s.qN_ddot);
     out.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
     out.power = torquePower(s.qN_dot, out.tau);
     out.rigidBeam = rigidBeamResidual(p, s.q, out.q_dot);

@@ -118,7 +118,7 @@ void checkDynamicsFromState(const Csv& csv, const Parameters& p) {
     }
     for (int i = 0; i < 5; ++i) lambda(i) = csv.at(k, "lambda_" + std::to_string(i + 1));
     const WheelVector ref = inverseDynamics(p, q, qd, qdd);
-    const ConstraintVector lref = constraintForces(p, q, qd, qdd, ref);
+    const ConstraintVector lref = constraintForces(p, q, qd, qdd);
     worstTau = std::max(worstTau, (tau - ref).cwiseAbs().maxCoeff() / (1e-3 + ref.cwiseAbs().maxCoeff()));
     worstLambda =
         std::max(worstLambda, (lambda - lref).cwiseAbs().maxCoeff() / (1e-3 + lref.cwiseAbs().maxCoeff()));

@@ -36,7 +36,7 @@ double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, c
   sum += projectedMassMatrix(p, q).sum() + projectedCoriolisMatrix(p, q, u).sum() + projectedBias(p, q, u).sum();
   sum += projectedGeneralizedForces(p, u, tau).sum() + generalizedForces(p, u, tau, S(0.01)).sum();
   sum += inverseDynamics(p, q, u, a).sum() + forwardDynamics(p, q, u, tau, S(0.01)).sum();
-  sum += constraintForces(p, q, u, a, tau).sum();
+  sum += constraintForces(p, q, u, a).sum();
   sum += projectedKineticEnergy(p, q, u) + kineticEnergyRate(p, q, u, a) + torquePower(u, tau) +
          resistancePower(p, u);
   sum += reference::projectedMassMatrix(p, q).sum() + reference::projectedCoriolisMatrix(p, q, u).sum();

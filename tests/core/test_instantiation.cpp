@@ -31,7 +31,7 @@ bool instantiateAll() {
         projectedCoriolisMatrix(p, q, u).sum() + projectedBias(p, q, u).sum() +
         rollingResistanceTorque(p, u).sum() + projectedGeneralizedForces(p, u, u).sum() +
         generalizedForces(p, u, u).sum() + inverseDynamics(p, q, u, u).sum() +
-        forwardDynamics(p, q, u, u).sum() + constraintForces(p, q, u, u, u).sum() +
+        forwardDynamics(p, q, u, u).sum() + constraintForces(p, q, u, u).sum() +
         projectedKineticEnergy(p, q, u) + kineticEnergyRate(p, q, u, u) + torquePower(u, u) +
         resistancePower(p, u) + reference::projectedMassMatrix(p, q).sum() +
         reference::projectedCoriolisMatrix(p, q, u).sum();

@@ -158,7 +158,7 @@ TEST_CASE("lambda satisfies all nine equations of eq. 3.13", "[projected][constr
     const Configuration q = rnd.configuration();
     const WheelVector u = rnd.wheelSpeeds(), a = rnd.wheelAccelerations();
     const WheelVector tau = inverseDynamics(p, q, u, a);
-    const ConstraintVector lambda = constraintForces(p, q, u, a, tau);
+    const ConstraintVector lambda = constraintForces(p, q, u, a);
     const Configuration qd = kinematicMatrix(p, q) * u;
     const Configuration qdd = kinematicMatrix(p, q) * a + kinematicMatrixDerivative(p, q, u) * u;
     const Configuration lhs = massMatrix(p, q) * qdd + coriolisMatrix(p, q, qd) * qd;
@@ -176,7 +176,7 @@ TEST_CASE("lambda is not a solution when the torques do not produce the motion",
   const Configuration q = rnd.configuration();
   const WheelVector u = rnd.wheelSpeeds(), a = rnd.wheelAccelerations();
   const WheelVector tau = inverseDynamics(p, q, u, a) + WheelVector::Constant(0.1);
-  const ConstraintVector lambda = constraintForces(p, q, u, a, tau);
+  const ConstraintVector lambda = constraintForces(p, q, u, a);
   const Configuration qd = kinematicMatrix(p, q) * u;
   const Configuration qdd = kinematicMatrix(p, q) * a + kinematicMatrixDerivative(p, q, u) * u;
   const Configuration gap = massMatrix(p, q) * qdd + coriolisMatrix(p, q, qd) * qd -

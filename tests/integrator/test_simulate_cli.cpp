@@ -2,11 +2,13 @@
 // checks it against the analytic task (the round trip), the columns of
 // `coopdyn inverse`, torque files, --save-config / --config, and the errors.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -19,7 +21,13 @@
 namespace {
 
 const std::string kExe = COOPDYN_EXE;
-const std::string kDir = TEST_WORK_DIR;
+// ctest runs each test case as its own process, in parallel: each works in a
+// directory of its own so their output files cannot collide.
+const std::string kDir = [] {
+  const std::string dir = std::string(TEST_WORK_DIR) + "/pid" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  return dir;
+}();
 
 struct Run {
   int code = -1;
