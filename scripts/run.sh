@@ -4,7 +4,7 @@
 # paper's figures 4, 5 and 6 as PNG.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+COOPDYN_SKIP_PINOCCHIO=1 bash scripts/install-deps.sh  # Pinocchio is only a benchmark peer
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOOPDYN_BUILD_TESTS=OFF \
       -DCOOPDYN_BUILD_BENCHMARKS=OFF
 cmake --build build/release -j "$(nproc)" --target coopdyn_cli
