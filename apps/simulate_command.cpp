@@ -351,10 +351,9 @@ void addSimulateCommand(CLI::App& app) {
       ->group(group);
   sub->add_option("--resistance_width", o->integrator.resistance_width,
                   "rolling-resistance regularisation sign(w) ~ tanh(w / width) (rad/s), 0 = exact sign; "
-                  "the analytic torques use the same law. Torques from `coopdyn inverse` are for the exact "
-                  "sign, which no ODE can follow from rest (stiction): near rest the two laws differ by up "
-                  "to N f, and an open-loop run amplifies that. Torques for this law: the tau columns of "
-                  "`coopdyn simulate`'s own CSV")
+                  "the analytic torques use the same law. `coopdyn inverse` uses the exact sign unless given "
+                  "the same --resistance_width: the exact sign cannot be followed from rest (stiction), near "
+                  "rest the two laws differ by up to N f, and an open-loop run amplifies that")
       ->capture_default_str()
       ->group(group);
   sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group(group);
