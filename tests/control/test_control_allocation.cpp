@@ -1,17 +1,10 @@
 // The regressor, the three controllers and the linearisation never touch the
 // heap: Eigen's runtime malloc check is armed around every call.
 //
-// Eigen reports a forbidden allocation through eigen_assert, which NDEBUG
-// (Release) compiles away; here it counts instead, so the test can fail in
-// every build type. This file is its own executable so that no other
-// translation unit's eigen_assert takes part in the link.
-#include <atomic>
+// support/no_malloc.hpp makes the check work in every build type; this file
+// is its own executable.
+#include "support/no_malloc.hpp"
 
-namespace coopdyn_test {
-inline std::atomic<int> eigenAssertionFailures{0};
-}  // namespace coopdyn_test
-#define eigen_assert(x) ((x) ? (void)0 : (void)++coopdyn_test::eigenAssertionFailures)
-#define EIGEN_RUNTIME_NO_MALLOC
 #include <catch2/catch.hpp>
 
 #include "coopdyn/controllers.hpp"
@@ -21,14 +14,7 @@ inline std::atomic<int> eigenAssertionFailures{0};
 
 using namespace coopdyn;
 
-namespace {
-
-struct NoMalloc {
-  NoMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~NoMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
-};
-
-}  // namespace
+using coopdyn_test::NoMalloc;
 
 TEMPLATE_TEST_CASE("controllers, regressor and linearisation do not allocate", "[allocation][control]",
                    double, float) {
@@ -68,13 +54,5 @@ TEMPLATE_TEST_CASE("controllers, regressor and linearisation do not allocate", "
 }
 
 TEST_CASE("the allocation check catches a heap allocation", "[allocation][control]") {
-  // Control experiment: a dynamic-size vector inside the guard must be seen.
-  const int before = coopdyn_test::eigenAssertionFailures;
-  {
-    NoMalloc guard;
-    Eigen::VectorXd v(16);
-    v.setOnes();
-    CHECK(v.sum() == 16.0);
-  }
-  CHECK(coopdyn_test::eigenAssertionFailures > before);
+  CHECK(coopdyn_test::allocationIsCaught());
 }

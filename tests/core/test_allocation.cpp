@@ -1,15 +1,6 @@
 // No evaluation path allocates: Eigen's runtime malloc check is armed around
-// every call (EIGEN_RUNTIME_NO_MALLOC makes a heap allocation assert).
-//
-// Eigen reports through eigen_assert, which NDEBUG (Release) disables; it is
-// redefined here to throw in every build type. It changes Eigen's inline
-// functions, so this file is its own test executable (no ODR clash).
-#include <stdexcept>
-#define eigen_assert(x) \
-  do {                  \
-    if (!(x)) throw std::runtime_error("Eigen assertion failed: " #x); \
-  } while (false)
-#define EIGEN_RUNTIME_NO_MALLOC
+// every call (support/no_malloc.hpp; this file is its own executable).
+#include "support/no_malloc.hpp"
 #include <catch2/catch.hpp>
 
 #include "coopdyn/coopdyn.hpp"
@@ -17,13 +8,9 @@
 
 using namespace coopdyn;
 
-namespace {
+using coopdyn_test::NoMalloc;
 
-// Arms Eigen's check for the lifetime of the guard.
-struct NoMalloc {
-  NoMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~NoMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
-};
+namespace {
 
 template <typename S>
 double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, const WheelVectorT<S>& u,
@@ -53,17 +40,9 @@ TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", double
   const WheelVectorT<S> u = rnd.wheelSpeeds().cast<S>(), a = rnd.wheelAccelerations().cast<S>(),
                         tau = rnd.torques().cast<S>();
   CHECK(std::isfinite(evaluateEverything(p, q, u, a, tau)));
+  CHECK(coopdyn_test::eigenAssertionFailures == 0);
 }
 
 TEST_CASE("the malloc check is armed: a heap allocation inside the guard is caught", "[allocation]") {
-  // Proves the guard works in this build type, so the test above can fail.
-  const auto allocate = [] {
-    NoMalloc guard;
-    Eigen::MatrixXd m(9, 9);
-    m.setZero();
-    return m.sum();
-  };
-  CHECK_THROWS_WITH(allocate(), Catch::Contains("heap allocation is forbidden"));
-  Eigen::MatrixXd allowed(9, 9);  // and allowed again outside the guard
-  CHECK(allowed.size() == 81);
+  CHECK(coopdyn_test::allocationIsCaught());
 }

@@ -1,9 +1,8 @@
 // Dynamics along the task: torques, constraint forces, energy and power of
 // TrajectoryT checked against the generic formulation (D^T (M q_ddot + C q_dot),
-// eq. 3.8 and 3.13 with M, C, J) and finite differences; evaluation is
-// allocation-free.
+// eq. 3.8 and 3.13 with M, C, J) and finite differences (allocation:
+// test_task_allocation.cpp).
 
-#define EIGEN_RUNTIME_NO_MALLOC
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -95,14 +94,3 @@ TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus
   }
 }
 
-TEST_CASE("evaluating the task allocates nothing", "[dynamics]") {
-  const Trajectory tr(Parameters::defaults(), Task::defaultTask());
-  double sum = 0;
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (double t = 0.0; t <= 20.0; t += 0.5) {
-    const TrajectoryPoint pt = tr.evaluate(t);
-    sum += pt.tau.sum() + pt.lambda.sum() + pt.energy + tr.torques(t).sum();
-  }
-  Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(std::isfinite(sum));
-}
