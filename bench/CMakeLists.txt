@@ -36,6 +36,14 @@ if(TARGET coopdyn::integrator AND EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/t
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_TASK)
 endif()
 
+# The controller designer's evaluations: regressor, controllers, linearisation
+# (header-only core).
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/controllers.hpp AND
+   EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/linearization.hpp)
+  target_sources(coopdyn_bench PRIVATE bench_control.cpp)
+  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_CONTROL)
+endif()
+
 # CI builds the benchmarks and runs each once, briefly, so they cannot rot
 # (libbenchmark 1.7 takes --benchmark_min_time in seconds, without a unit).
 if(COOPDYN_BUILD_TESTS)

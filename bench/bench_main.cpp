@@ -2,7 +2,8 @@
 // with the generic formulation of the paper, with dynamic-size matrices
 // (generic_dynamic.hpp) and with fixed-size ones (generic_fixed.hpp), and,
 // when Pinocchio is found, with the same system as a Pinocchio tree
-// (bench_pinocchio.cpp). Names are "<evaluation>/<variant>"; bench/report.py
+// (bench_pinocchio.cpp); the whole task (bench_task.cpp) and the controller
+// designer's evaluations (bench_control.cpp) follow. Names are "<evaluation>/<variant>"; bench/report.py
 // turns a JSON run into the table of medians and ratios.
 //
 // Before anything is timed, every variant is checked against the closed form
@@ -226,6 +227,10 @@ int main(int argc, char** argv) {
 #ifdef COOPDYN_BENCH_HAVE_TASK
   ok = coopdyn_bench::checkTask() && ok;
   coopdyn_bench::registerTask();
+#endif
+#ifdef COOPDYN_BENCH_HAVE_CONTROL
+  ok = coopdyn_bench::checkControl() && ok;
+  coopdyn_bench::registerControl();
 #endif
   if (!ok) {
     std::fprintf(stderr, "coopdyn_bench: a variant disagrees with the closed form; nothing is timed.\n");

@@ -85,5 +85,9 @@ std::string pinocchioVersion();
 void registerTask();  // bench_task.cpp
 bool checkTask();
 #endif
+#ifdef COOPDYN_BENCH_HAVE_CONTROL
+void registerControl();  // bench_control.cpp
+bool checkControl();
+#endif
 
 }  // namespace coopdyn_bench

@@ -8,8 +8,12 @@ form, generic dynamic-size, generic fixed-size and Pinocchio (the faster of
 CRBA + nonLinearEffects and RNEA, marked). Times are medians over the
 repetitions of the CPU time per evaluation, in ns; ratios are variant time /
 closed-form time. The header gives the CPU, compiler, flags and build type;
-a non-Release build is flagged loudly. Targets (issue 5) are checked at the
-end; they are measured, never asserted by a test.
+a non-Release build is flagged loudly. The whole-task figures
+(bench_task.cpp) and the controller designer's evaluations (bench_control.cpp:
+every variant, with its ratio to the row's reference variant and its cost
+in evaluations of f(x, tau)) follow; any benchmark no table shows is listed
+by name. Targets (issue 5) are checked at the end; they are measured, never
+asserted by a test.
 """
 import json
 import os
@@ -27,6 +31,46 @@ LABELS = {
     "forward_dynamics_tanh": "forward dyn. (tanh resistance)", "lambda": "lambda",
     "energy": "energy",
 }
+
+
+# The variants the main table shows; any other goes to a later table.
+MAIN_VARIANTS = ("closed_form", "generic_dynamic", "generic_fixed", "pinocchio", "pinocchio_rnea")
+
+# The controller designer's evaluations (bench_control.cpp), with variants
+# of their own; the first of REFERENCE_VARIANTS present is the row's reference.
+CONTROL_ORDER = [
+    "regressor", "reference_regressor", "computed_torque", "slotine_li", "adaptive_slotine_li",
+    "plant_rhs", "linearization",
+]
+CONTROL_LABELS = {
+    "regressor": "Y(q, qN_dot, qN_ddot)", "reference_regressor": "Y(q, qN_dot, qNr_dot, qNr_ddot)",
+    "computed_torque": "computed torque", "slotine_li": "Slotine-Li",
+    "adaptive_slotine_li": "adaptive Slotine-Li (tau, theta_hat_dot)", "plant_rhs": "f(x, tau)",
+    "linearization": "A (13x13), B (13x4)",
+}
+REFERENCE_VARIANTS = ("closed_form", "autodiff")
+VARIANT_LABELS = {
+    "closed_form": "closed form", "autodiff": "automatic differentiation",
+    "central_difference": "central differences (34 f)", "generic_dynamic": "generic dynamic",
+    "generic_fixed": "generic fixed",
+}
+
+
+def variants_of(med, ev):
+    """The variants measured for evaluation ev, sorted by name."""
+    return sorted(k.split("/", 1)[1] for k in med if k.split("/", 1)[0] == ev and "/" in k)
+
+
+def table(header, rows, markdown):
+    """The lines of a table, Markdown or aligned text (first column left)."""
+    if markdown:
+        lines = ["| " + " | ".join(header) + " |",
+                 "|" + "|".join(" --- " if i == 0 else " ---: " for i in range(len(header))) + "|"]
+        return lines + ["| " + " | ".join(row) + " |" for row in rows]
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    line = lambda cells: "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                                  for i, (c, w) in enumerate(zip(cells, widths)))
+    return [line(header), line(["-" * w for w in widths])] + [line(row) for row in rows]
 
 
 def cpu_model():
@@ -112,19 +156,34 @@ def main(argv):
                      fmt_time(pin) + pin_tag if pin is not None else "-",
                      fmt_ratio(r(dyn)), fmt_ratio(r(fix)), fmt_ratio(r(pin))])
     markdown = "--markdown" in argv
-    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
-    if markdown:
-        out.append("| " + " | ".join(header) + " |")
-        out.append("|" + "|".join(" --- " if i == 0 else " ---: " for i in range(len(header))) + "|")
-        for row in rows:
-            out.append("| " + " | ".join(row) + " |")
-    else:
-        line = lambda cells: "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                                      for i, (c, w) in enumerate(zip(cells, widths)))
-        out.append(line(header))
-        out.append(line(["-" * w for w in widths]))
-        for row in rows:
-            out.append(line(row))
+    out.extend(table(header, rows, markdown))
+    shown = {f"{ev}/{v}" for ev in ratios for v in MAIN_VARIANTS}
+
+    # The controller designer's evaluations (bench_control.cpp): every
+    # variant measured, against the evaluation's reference variant (closed
+    # form, else automatic differentiation, else the first by name).
+    control_rows = []
+    plant = med.get("plant_rhs/closed_form")
+    for ev in CONTROL_ORDER:
+        variants = variants_of(med, ev)
+        if not variants:
+            continue
+        ref = next((v for v in REFERENCE_VARIANTS if v in variants), variants[0])
+        for v in [ref] + [v for v in variants if v != ref]:
+            t = med[f"{ev}/{v}"]
+            control_rows.append([CONTROL_LABELS[ev], VARIANT_LABELS.get(v, v), fmt_time(t),
+                                 "1.0x" if v == ref else fmt_ratio(t / med[f"{ev}/{ref}"]),
+                                 "-" if plant is None else f"{t / plant:.1f}"])
+            shown.add(f"{ev}/{v}")
+    if control_rows:
+        out.append("")
+        out.append("controller design (bench_control.cpp; tanh resistance of the integrator's default width):")
+        out.extend(table(["evaluation", "variant", "median", ": reference", "in f(x, tau)"], control_rows,
+                         markdown))
+        fd = ctx.get("coopdyn_linearization_fd_error")
+        if fd is not None:
+            out.append(f"  (A, B by central differences agree with the automatic derivatives to {fd} relative;"
+                       " the reference of a row is its first variant)")
 
     # What bounds the closed forms.
     out.append("")
@@ -160,6 +219,17 @@ def main(argv):
                            f"(plant {fmt_time(plant)}, torque callable {fmt_time(torque)})")
                 out.append(f"  {'  right-hand sides / whole run':<58} {100 * share:>9.0f} %  "
                            f"(CVODE's own work: {fmt_time((sim - rhs * one) / steps)} per step)")
+
+    # Anything measured that no table above shows (a variant or an evaluation
+    # this script does not know) is still printed, by name.
+    shown |= {k for k in med if k.split("/", 1)[0] in ("sincos", "FormationTerms", "loop", "task")}
+    rest = sorted(k for k in med if k not in shown)
+    if rest:
+        out.append("")
+        out.append("other benchmarks (not in the tables above):")
+        w = max(len(k) for k in rest)
+        for k in rest:
+            out.append(f"  {k:<{w}}  {fmt_time(med[k]):>10}")
 
     # Targets of issue 5: measured here, never asserted in a test.
     out.append("")
