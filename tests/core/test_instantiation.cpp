@@ -6,10 +6,26 @@
 #include "coopdyn/coopdyn.hpp"
 
 namespace coopdyn {
+// Core.
 template struct ParametersT<double>;
 template struct ParametersT<float>;
 template struct FormationTerms<double>;
 template struct FormationTerms<float>;
+// The paper's task (float and autodiff in tests/task).
+template class VelocityProfileT<double>;
+template class PathT<double>;
+template class FormationKinematicsT<double>;
+template class TrajectoryT<double>;
+template struct TaskT<double>;
+// Controllers.
+template class ComputedTorqueT<double>;
+template class ComputedTorqueT<float>;
+template class SlotineLiT<double>;
+template class SlotineLiT<float>;
+template class AdaptiveSlotineLiT<double>;
+template class AdaptiveSlotineLiT<float>;
+template struct LinearizationT<double>;
+template struct LinearizationT<float>;
 }  // namespace coopdyn
 
 namespace {
