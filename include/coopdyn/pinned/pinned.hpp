@@ -1,0 +1,13 @@
+#pragma once
+/// @file pinned.hpp
+/// @brief Umbrella header of the pinned-beam model (namespace coopdyn::pinned):
+/// a rigid beam on a pin above each robot's axle midpoint, the mechanism as
+/// it is built (docs/model.md, "The pinned beam").
+
+#include "coopdyn/pinned/beam_frame_terms.hpp"
+#include "coopdyn/pinned/energy.hpp"
+#include "coopdyn/pinned/forces.hpp"
+#include "coopdyn/pinned/forward_dynamics.hpp"
+#include "coopdyn/pinned/inverse_dynamics.hpp"
+#include "coopdyn/pinned/kinematics.hpp"
+#include "coopdyn/pinned/robot_dynamics.hpp"
