@@ -26,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/task/task.hpp"
 
 namespace coopdyn::cli {
 

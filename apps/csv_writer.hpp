@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "coopdyn/errors.hpp"
+#include "coopdyn/core/errors.hpp"
 
 namespace coopdyn::cli {
 

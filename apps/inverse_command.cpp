@@ -12,7 +12,7 @@
 
 #include "cli_options.hpp"
 #include "commands.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/task/task.hpp"
 #include "csv_writer.hpp"
 
 namespace coopdyn::cli {

@@ -23,8 +23,8 @@
 
 #include "cli_options.hpp"
 #include "commands.hpp"
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/task/task.hpp"
 #include "csv_writer.hpp"
 
 namespace coopdyn::cli {

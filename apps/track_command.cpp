@@ -1,7 +1,7 @@
 // `coopdyn track`: a tracking controller (computed torque, Slotine-Li or
-// adaptive Slotine-Li; include/coopdyn/controllers.hpp) drives the simulated
+// adaptive Slotine-Li; include/coopdyn/control/controllers.hpp) drives the simulated
 // formation (CVODE) along the task's reference wheel motion, from an offset
-// start and with a wrong model (include/coopdyn/tracking_simulation.hpp).
+// start and with a wrong model (include/coopdyn/simulation/tracking_simulation.hpp).
 // Writes one CSV row per sample at --rate: the reference and actual wheel
 // angles and M, the torques, the estimates theta_hat (or the fixed model's
 // theta), the true theta and the Lyapunov function; prints the summary.
@@ -18,9 +18,9 @@
 
 #include "cli_options.hpp"
 #include "commands.hpp"
-#include "coopdyn/regressor.hpp"
-#include "coopdyn/task.hpp"
-#include "coopdyn/tracking_simulation.hpp"
+#include "coopdyn/control/regressor.hpp"
+#include "coopdyn/task/task.hpp"
+#include "coopdyn/simulation/tracking_simulation.hpp"
 #include "csv_writer.hpp"
 
 namespace coopdyn::cli {

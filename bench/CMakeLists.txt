@@ -30,7 +30,7 @@ if(COOPDYN_HAVE_PINOCCHIO)
 endif()
 
 # Whole-task figures, with the task headers and the CVODE integrator.
-if(TARGET coopdyn::integrator AND EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/task.hpp)
+if(TARGET coopdyn::integrator AND EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/task/task.hpp)
   target_sources(coopdyn_bench PRIVATE bench_task.cpp)
   target_link_libraries(coopdyn_bench PRIVATE coopdyn::integrator)
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_TASK)
@@ -38,8 +38,8 @@ endif()
 
 # The controller designer's evaluations: regressor, controllers, linearisation
 # (header-only core).
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/controllers.hpp AND
-   EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/linearization.hpp)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/controllers.hpp AND
+   EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/linearization.hpp)
   target_sources(coopdyn_bench PRIVATE bench_control.cpp)
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_CONTROL)
 endif()

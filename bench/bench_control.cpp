@@ -1,4 +1,4 @@
-// The controller designer's evaluations (include/coopdyn/regressor.hpp,
+// The controller designer's evaluations (include/coopdyn/control/regressor.hpp,
 // controllers.hpp, linearization.hpp), on the same cycled random states as
 // bench_main.cpp:
 //  - regressor/closed_form: Y(q, q_N_dot, q_N_ddot) (4x10, eq. 4.4);
@@ -36,10 +36,10 @@
 #include <vector>
 
 #include "bench_registry.hpp"
-#include "coopdyn/controllers.hpp"
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/linearization.hpp"
-#include "coopdyn/regressor.hpp"
+#include "coopdyn/control/controllers.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/control/linearization.hpp"
+#include "coopdyn/control/regressor.hpp"
 
 namespace coopdyn_bench {
 

@@ -5,12 +5,12 @@
 #include <string>
 
 #include "bench_registry.hpp"
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/generalized_dynamics.hpp"
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/projected_dynamics.hpp"
-#include "coopdyn/rolling_resistance.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/projected_dynamics.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
 #include "pinocchio_peer.hpp"
 
 namespace coopdyn_bench {

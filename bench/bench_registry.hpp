@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bench_states.hpp"
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
 
 namespace coopdyn_bench {
 

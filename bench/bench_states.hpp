@@ -11,10 +11,10 @@
 #include <random>
 #include <vector>
 
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/types.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn_bench {
 

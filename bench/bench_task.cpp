@@ -1,4 +1,4 @@
-// Whole-task figures on the default task (include/coopdyn/task.hpp):
+// Whole-task figures on the default task (include/coopdyn/task/task.hpp):
 //  - task/inverse_dynamics_20000: the wheel torques at 20000 samples of
 //    pre-evaluated kinematics (the inverse dynamics alone, no I/O);
 //  - task/torques_20000: the same with the task's kinematics evaluated at
@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "bench_registry.hpp"
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/task/task.hpp"
 
 namespace coopdyn_bench {
 

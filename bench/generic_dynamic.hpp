@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/types.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn_bench {
 namespace dynamic {

@@ -1,16 +1,16 @@
 #pragma once
 // The same generic formulation with fixed-size matrices: coopdyn::reference
-// (include/coopdyn/reference_dynamics.hpp) and the obvious compositions of
+// (include/coopdyn/paper/reference_dynamics.hpp) and the obvious compositions of
 // it with coopdyn's 9x9 M and C. The "generic fixed" column.
 
 #include <Eigen/Cholesky>
 
-#include "coopdyn/generalized_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/reference_dynamics.hpp"
-#include "coopdyn/rolling_resistance.hpp"
-#include "coopdyn/types.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn_bench {
 namespace fixed {

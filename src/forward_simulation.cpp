@@ -1,7 +1,7 @@
 // ForwardSimulator: RAII over SUNDIALS CVODE (6.4, and only APIs that survive
-// into SUNDIALS 7). See include/coopdyn/forward_simulation.hpp.
+// into SUNDIALS 7). See include/coopdyn/simulation/forward_simulation.hpp.
 
-#include "coopdyn/forward_simulation.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -20,9 +20,9 @@
 #include <type_traits>
 #include <utility>
 
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
 
 namespace coopdyn {
 

@@ -46,7 +46,7 @@ using Matrix94 = Eigen::Matrix<double, 9, 4>;
 using Matrix4 = Eigen::Matrix<double, 4, 4>;
 using Vector10 = Eigen::Matrix<double, 10, 1>;
 
-// Paper's coordinate indices (include/coopdyn/types.hpp).
+// Paper's coordinate indices (include/coopdyn/core/types.hpp).
 enum : int { kX = 0, kY = 1, kPhi = 2, kBeta1 = 3, kBeta2 = 6 };
 
 }  // namespace

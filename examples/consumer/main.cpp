@@ -4,7 +4,7 @@
 #include <coopdyn/coopdyn.hpp>
 #include <iostream>
 #ifdef COOPDYN_CONSUMER_HAS_INTEGRATOR
-#include <coopdyn/forward_simulation.hpp>
+#include <coopdyn/simulation/forward_simulation.hpp>
 #endif
 
 int main() {

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/tracking_simulation.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/simulation/tracking_simulation.hpp"
 
 using namespace coopdyn;
 

@@ -7,9 +7,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "coopdyn/controllers.hpp"
-#include "coopdyn/linearization.hpp"
-#include "coopdyn/regressor.hpp"
+#include "coopdyn/control/controllers.hpp"
+#include "coopdyn/control/linearization.hpp"
+#include "coopdyn/control/regressor.hpp"
 #include "support/random_model.hpp"
 
 using namespace coopdyn;

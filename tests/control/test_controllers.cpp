@@ -5,11 +5,11 @@
 #include <cmath>
 #include <string>
 
-#include "coopdyn/controllers.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
-#include "coopdyn/reference_dynamics.hpp"
-#include "coopdyn/regressor.hpp"
+#include "coopdyn/control/controllers.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/control/regressor.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 

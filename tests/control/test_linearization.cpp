@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
-#include "coopdyn/linearization.hpp"
-#include "coopdyn/reference_dynamics.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/control/linearization.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 

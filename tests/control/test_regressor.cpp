@@ -4,11 +4,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "coopdyn/generalized_dynamics.hpp"
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/reference_dynamics.hpp"
-#include "coopdyn/regressor.hpp"
-#include "coopdyn/rolling_resistance.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/control/regressor.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"

@@ -4,7 +4,8 @@ coopdyn_add_test(test_core SOURCES
   test_dynamics.cpp
   test_projected.cpp
   test_energy.cpp
-  test_instantiation.cpp)
+  test_instantiation.cpp
+  test_forwarding_headers.cpp)
 
 # Its own executable: it redefines eigen_assert (see the file).
 coopdyn_add_test(test_allocation SOURCES test_allocation.cpp)

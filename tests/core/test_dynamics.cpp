@@ -4,8 +4,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "coopdyn/generalized_dynamics.hpp"
-#include "coopdyn/kinematics.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"

@@ -2,7 +2,7 @@
 // differentiation of D, and the invariants of docs/model.md.
 #include <catch2/catch.hpp>
 
-#include "coopdyn/kinematics.hpp"
+#include "coopdyn/paper/kinematics.hpp"
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"

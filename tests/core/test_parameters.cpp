@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
 
 using coopdyn::Parameters;
 using coopdyn::ParameterError;

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/kinematics.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/paper/kinematics.hpp"
 #include "support/random_model.hpp"
 
 using coopdyn::Configuration;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/task/task.hpp"
 
 using coopdyn::Configuration;
 using coopdyn::IntegrationMethod;

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_simulation.hpp"
-#include "coopdyn/task.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/task/task.hpp"
 
 namespace {
 

@@ -8,12 +8,12 @@
 // those of that system.
 #include <catch2/catch.hpp>
 
-#include "coopdyn/energy.hpp"
-#include "coopdyn/forward_dynamics.hpp"
-#include "coopdyn/generalized_dynamics.hpp"
-#include "coopdyn/inverse_dynamics.hpp"
-#include "coopdyn/projected_dynamics.hpp"
-#include "coopdyn/rolling_resistance.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/projected_dynamics.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
 #include "pinocchio_peer.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"

@@ -4,7 +4,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
-#include "coopdyn/types.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn_test {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/types.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn_test {
 

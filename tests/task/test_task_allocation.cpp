@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "coopdyn/task.hpp"
+#include "coopdyn/task/task.hpp"
 
 using namespace coopdyn;
 

@@ -1,0 +1,143 @@
+#pragma once
+/// @file parameters.hpp
+/// @brief Physical parameters of the formation, in the paper's symbols.
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/scalar.hpp"
+#include "coopdyn/core/types.hpp"
+
+namespace coopdyn {
+
+/// Standard gravity (m/s^2), used to derive the static wheel loads N_ij.
+constexpr double kStandardGravity = 9.80665;
+
+/// Physical parameters (SI units). Names follow eq. 3.8 and eq. 3.3 of the
+/// paper; docs/model.md, "Kinetic energy" and "Geometry", fixes their meaning.
+///
+/// Wheel-indexed vectors (f, N) are ordered as q_N: [11, 21, 12, 22]
+/// (wheel i of robot j; wheel 1 is the right one).
+template <typename Scalar>
+struct ParametersT {
+  Scalar m0;    ///< beam mass (kg)
+  Scalar m1;    ///< robot frame mass (kg)
+  Scalar m11;   ///< drive-wheel mass (kg)
+  Scalar I0z;   ///< beam inertia about the vertical through M (kg m^2)
+  Scalar Iz1;   ///< frame inertia about its vertical mass-centre axis (kg m^2)
+  Scalar Iz11;  ///< wheel inertia about its axle (kg m^2)
+  Scalar Ix11;  ///< wheel inertia about a (vertical) diameter (kg m^2)
+  Scalar r;     ///< wheel radius (m)
+  Scalar l;     ///< distance A_1 A_2 between the beam's attachment points (m)
+  Scalar l1;    ///< half the track of a robot (m)
+  Scalar l2;    ///< frame mass centre behind the axle, either sign (m)
+  WheelVectorT<Scalar> f;  ///< rolling-resistance lever arms f_ij (m)
+  WheelVectorT<Scalar> N;  ///< normal loads N_ij on the drive wheels (N)
+
+  /// The documented default set of docs/model.md ("The paper's task"):
+  /// a small laboratory robot of about 10 kg carrying a 10 kg, 1.5 m beam.
+  /// N_ij is the static load, see staticWheelLoad().
+  static ParametersT defaults() {
+    ParametersT p;
+    p.m0 = Scalar(10.0);
+    p.l = Scalar(1.5);
+    p.I0z = p.m0 * p.l * p.l / Scalar(12);
+    p.m1 = Scalar(9.0);
+    p.Iz1 = Scalar(0.23);
+    p.m11 = Scalar(0.5);
+    p.r = Scalar(0.0825);
+    p.Iz11 = p.m11 * p.r * p.r / Scalar(2);
+    p.Ix11 = p.m11 * p.r * p.r / Scalar(4);
+    p.l1 = Scalar(0.165);
+    p.l2 = Scalar(0.05);
+    p.f.setConstant(Scalar(0.001));
+    p.setStaticWheelLoads();
+    return p;
+  }
+
+  /// Static load on each drive wheel (N): each robot carries half the beam,
+  /// its frame and its two wheels, shared by its two drive wheels (casters
+  /// neglected, as in the paper): g (m0/2 + m1 + 2 m11) / 2.
+  Scalar staticWheelLoad(Scalar g = Scalar(kStandardGravity)) const {
+    return g * (m0 / Scalar(2) + m1 + Scalar(2) * m11) / Scalar(2);
+  }
+
+  /// Sets every N_ij to staticWheelLoad(g); call after changing a mass.
+  ParametersT& setStaticWheelLoads(Scalar g = Scalar(kStandardGravity)) {
+    N.setConstant(staticWheelLoad(g));
+    return *this;
+  }
+
+  /// The same parameters in another scalar type (e.g. an autodiff scalar).
+  template <typename NewScalar>
+  ParametersT<NewScalar> cast() const {
+    ParametersT<NewScalar> p;
+    p.m0 = NewScalar(m0);
+    p.m1 = NewScalar(m1);
+    p.m11 = NewScalar(m11);
+    p.I0z = NewScalar(I0z);
+    p.Iz1 = NewScalar(Iz1);
+    p.Iz11 = NewScalar(Iz11);
+    p.Ix11 = NewScalar(Ix11);
+    p.r = NewScalar(r);
+    p.l = NewScalar(l);
+    p.l1 = NewScalar(l1);
+    p.l2 = NewScalar(l2);
+    for (int i = 0; i < kNumWheels; ++i) {
+      p.f(i) = NewScalar(f(i));
+      p.N(i) = NewScalar(N(i));
+    }
+    return p;
+  }
+
+  /// Throws ParameterError naming the first non-physical field and its value:
+  /// NaN or Inf anywhere; r, l, l1 <= 0; a negative mass, inertia, f_ij or
+  /// N_ij; Iz11 <= 0; a zero total mass. Always on (also in release builds).
+  ///
+  /// Iz11 > 0 is required because it alone gives inertia to the motion in
+  /// which the two robots' wheel speeds cancel in M's velocity (the model sets
+  /// v_M to the mean of the robots' velocities); with it, M_N is positive
+  /// definite for every q (docs/model.md).
+  void validate() const {
+    const auto check = [](const char* name, const Scalar& value, bool positive) {
+      const double v = scalarValue(value);
+      if (!std::isfinite(v)) fail(name, v, "must be finite");
+      if (positive && !(v > 0.0)) fail(name, v, "must be > 0");
+      if (!positive && v < 0.0) fail(name, v, "must be >= 0");
+    };
+    check("m0", m0, false);
+    check("m1", m1, false);
+    check("m11", m11, false);
+    check("I0z", I0z, false);
+    check("Iz1", Iz1, false);
+    check("Iz11", Iz11, true);
+    check("Ix11", Ix11, false);
+    check("r", r, true);
+    check("l", l, true);
+    check("l1", l1, true);
+    if (!std::isfinite(scalarValue(l2))) fail("l2", scalarValue(l2), "must be finite");
+    static const char* const kF[] = {"f_11", "f_21", "f_12", "f_22"};
+    static const char* const kN[] = {"N_11", "N_21", "N_12", "N_22"};
+    for (int i = 0; i < kNumWheels; ++i) {
+      check(kF[i], f(i), false);
+      check(kN[i], N(i), false);
+    }
+    const double total = scalarValue(m0) + 2.0 * scalarValue(m1) + 4.0 * scalarValue(m11);
+    if (!(total > 0.0)) fail("m0 + 2 m1 + 4 m11", total, "total mass must be > 0");
+  }
+
+ private:
+  [[noreturn]] static void fail(const char* name, double value, const char* problem) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "= " << value << " " << problem;
+    throw ParameterError(name, os.str());
+  }
+};
+
+using Parameters = ParametersT<double>;
+using ParametersF = ParametersT<float>;
+
+}  // namespace coopdyn

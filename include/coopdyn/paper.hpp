@@ -1,0 +1,11 @@
+#pragma once
+/// @file paper.hpp
+/// @brief Umbrella header of paper/: the paper's model: kinematics D, J, the projected dynamics M_N, C_N, inverse and forward dynamics, lambda, energy, and the generic products they are tested against.
+
+#include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/paper/projected_dynamics.hpp"
+#include "coopdyn/paper/inverse_dynamics.hpp"
+#include "coopdyn/paper/forward_dynamics.hpp"
+#include "coopdyn/paper/constraint_forces.hpp"
+#include "coopdyn/paper/energy.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"

@@ -1,0 +1,277 @@
+#pragma once
+/// @file forward_simulation.hpp
+/// @brief Forward simulation of the formation: the state
+/// x = (q (9), q_N_dot (4)) integrated with SUNDIALS CVODE under wheel torques
+/// from a callable (an open-loop schedule or a feedback controller).
+///
+///     q_dot     = D(q) q_N_dot                                  (eq. 2.3)
+///     q_N_ddot  = M_N^-1 (Q_N(q_N_dot, tau) - C_N q_N_dot)       (eq. 4.4)
+///
+/// Two more states ride along as quadratures of the power, so that the
+/// energy balance E(t) - E(t0) = W_tau + W_res can be checked on any run:
+/// W_tau = int tau . q_N_dot dt and W_res = int -q_N_dot . N f sign(q_N_dot) dt.
+///
+/// This header is the compiled part of coopdyn (target coopdyn::integrator);
+/// it is not in the umbrella coopdyn.hpp, and it exposes nothing of SUNDIALS.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
+
+namespace coopdyn {
+
+/// A SUNDIALS call failed, or CVODE stopped before the requested time.
+/// Carries the SUNDIALS function, its return flag and the flag's name
+/// (CVodeGetReturnFlagName, e.g. "CV_TOO_MUCH_WORK") and the time the
+/// integration had reached.
+///
+/// A torque callable returning a non-finite value makes the right-hand side
+/// fail unrecoverably; CVode then returns CV_RHSFUNC_FAIL (BDF, Newton) or,
+/// because SUNDIALS 6's fixed-point solver reports that failure as
+/// non-convergence, CV_CONV_FAILURE (Adams). Either way the message says
+/// which torque was returned at which time. (function() is "TorqueFunction"
+/// and flag() 0 when the bad torque shows up at an output sample instead.)
+class IntegratorError : public Error {
+ public:
+  IntegratorError(const std::string& function, int flag, const std::string& flag_name, double time,
+                  const std::string& detail);
+  /// The SUNDIALS function that failed (e.g. "CVode", "CVodeInit").
+  const std::string& function() const noexcept { return function_; }
+  /// The SUNDIALS return flag (negative), e.g. -1 for CV_TOO_MUCH_WORK.
+  int flag() const noexcept { return flag_; }
+  /// The flag's name, e.g. "CV_TOO_MUCH_WORK", "CV_UNREC_RHSFUNC_ERR".
+  const std::string& flagName() const noexcept { return flag_name_; }
+  /// The time the integration had reached (s); NaN before it started.
+  double time() const noexcept { return time_; }
+
+ private:
+  std::string function_;
+  int flag_;
+  std::string flag_name_;
+  double time_;
+};
+
+/// An integrator option is out of range; the message names it and its value.
+class IntegratorOptionError : public Error {
+ public:
+  IntegratorOptionError(const std::string& field, const std::string& problem)
+      : Error("integrator option " + field + ": " + problem), field_(field) {}
+  const std::string& field() const noexcept { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// CVODE's linear multistep family.
+enum class IntegrationMethod {
+  kAdams,  ///< Adams-Moulton with fixed-point iteration: the default, the system is not stiff
+  kBdf     ///< BDF with Newton iteration and a dense direct linear solver (SUNLinSol_Dense)
+};
+
+/// Default rolling-resistance regularisation width (rad/s), see
+/// IntegratorOptions::resistance_width.
+constexpr double kDefaultResistanceWidth = 1e-2;
+
+/// Options of a ForwardSimulator. Defaults suit the default task (20 s, wheel
+/// speeds up to about 5 rad/s).
+///
+/// The tolerances are tight by default because an open-loop run amplifies
+/// every local error: the model has no restoring force on the robots' speed
+/// difference, and in the turns the speed errors grow about 30-fold per
+/// second. With breakpoints at the task's knots, the default task's
+/// inverse-dynamics torques reproduce its trajectory to about 2e-6 rad at
+/// 1e-10, 1e-7 rad at 1e-11 and 5e-9 rad at 1e-12, for some 4000 steps.
+struct IntegratorOptions {
+  IntegrationMethod method = IntegrationMethod::kAdams;
+  /// CVODE's relative tolerance (> 0), applied to every state component.
+  double relative_tolerance = 1e-12;
+  /// CVODE's absolute tolerance (> 0), the same for every component (m, rad,
+  /// rad/s and J: the state is well scaled for the default robot).
+  double absolute_tolerance = 1e-12;
+  /// Maximum number of internal steps between two output times (> 0),
+  /// CVodeSetMaxNumSteps; reaching it raises IntegratorError CV_TOO_MUCH_WORK.
+  long max_steps = 100000;
+  /// Largest step size (s); 0 = no limit.
+  double max_step = 0.0;
+  /// First step size (s); 0 = CVODE's own estimate.
+  double initial_step = 0.0;
+  /// Maximum order (Adams <= 12, BDF <= 5); 0 = the method's maximum.
+  int max_order = 0;
+  /// Width (rad/s) of the rolling-resistance regularisation
+  /// sign(w) ~ tanh(w / width) (rolling_resistance.hpp); 0 = exact sign.
+  ///
+  /// The exact sign jumps by 2 N f (0.15 N m for the default robot) whenever
+  /// a wheel passes through rest, which the default task does at its start
+  /// and end; a multistep method steps over such a jump only with a cascade
+  /// of error-test failures, and at rest under zero torque it chatters. The
+  /// default 1e-2 rad/s is 0.8 mm/s at the wheel rim, 0.2 % of the default
+  /// task's cruise wheel speed (about 5 rad/s): the resistance is exact to
+  /// 1e-4 relative once |w| > 0.05 rad/s, and the energy it misplaces is
+  /// below N f width per wheel-second at rest (7e-4 W). It also bounds the
+  /// stiffness the regularisation adds, d(N f tanh(w/width))/dw = N f / width
+  /// (7 N m s for the default robot), against the smallest wheel inertia
+  /// Iz11 (1.7e-3 kg m^2): a time constant of about 2e-4 s that an Adams step
+  /// respects only while a wheel is within a few widths of rest. Smaller
+  /// widths are closer to Coulomb's law and cost steps at rest; use kBdf for
+  /// long stays at rest with a small width. Torques meant to reproduce a
+  /// motion (inverse dynamics) must use the same width.
+  double resistance_width = kDefaultResistanceWidth;
+};
+
+/// Run statistics of CVODE since the last reset(), summed over the restarts
+/// at breakpoints.
+struct IntegratorStatistics {
+  long steps = 0;                           ///< internal steps taken
+  long rhs_evaluations = 0;                 ///< right-hand-side calls (each calls the torque callable once)
+  long error_test_failures = 0;             ///< local error test failures
+  long nonlinear_iterations = 0;            ///< fixed-point (Adams) or Newton (BDF) iterations
+  long nonlinear_convergence_failures = 0;  ///< nonlinear solver convergence failures
+  long jacobian_evaluations = 0;            ///< dense Jacobians (BDF only), by difference quotients
+  long rhs_evaluations_for_jacobian = 0;    ///< right-hand-side calls spent on them (BDF only)
+  long linear_solver_setups = 0;            ///< LU factorisations (BDF only)
+  int last_order = 0;                       ///< method order of the last step
+  double last_step = 0.0;                   ///< size of the last step (s)
+  double current_time = 0.0;                ///< CVODE's internal time t_n (s), may lie past the last output
+};
+
+/// Wheel torques M_ij (4, N m) at time t (s) and state (q, q_N_dot). Called
+/// at every right-hand-side evaluation, also at trial states CVODE rejects,
+/// and once per output sample. A non-finite result stops the integration with
+/// IntegratorError; an exception is rethrown to the caller of advance().
+using TorqueFunction =
+    std::function<WheelVector(double t, const Configuration& q, const WheelVector& qN_dot)>;
+
+/// Largest number of a dynamic controller's own states (ControllerFunction)
+/// that are integrated alongside the plant.
+constexpr int kMaxControllerStates = 16;
+
+/// A dynamic controller's own states z (e.g. adaptive parameter estimates):
+/// at most kMaxControllerStates, stored without heap allocation.
+using ControllerState = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxControllerStates, 1>;
+
+/// A dynamic feedback controller: returns the wheel torques M_ij (4, N m) at
+/// time t (s), plant state (q, q_N_dot) and controller state z, and writes
+/// z_dot (same size as z; it arrives sized). CVODE integrates z with the
+/// plant, under the same tolerances. Called like a TorqueFunction (also at
+/// rejected trial states); a wrongly sized z_dot stops the integration with
+/// IntegratorError.
+using ControllerFunction = std::function<WheelVector(double t, const Configuration& q, const WheelVector& qN_dot,
+                                                     const ControllerState& z, ControllerState& z_dot)>;
+
+/// The state at one output time, with what the caller needs to write it out.
+struct SimulationSample {
+  double t = 0.0;          ///< time (s)
+  Configuration q;         ///< generalised coordinates (9)
+  WheelVector qN_dot;      ///< wheel speeds (4, rad/s)
+  WheelVector qN_ddot;     ///< wheel accelerations (4, rad/s^2): forward dynamics under tau
+  WheelVector tau;         ///< torques the callable returns at (t, q, q_N_dot) (4, N m)
+  double energy = 0.0;     ///< kinetic energy E (J), eq. 3.8 on the constraints
+  double torque_work = 0.0;      ///< W_tau = int tau . q_N_dot dt since reset() (J)
+  double resistance_work = 0.0;  ///< W_res = int of the resistance power since reset() (J, <= 0)
+  ControllerState z;             ///< the controller's states at t (empty without a ControllerFunction)
+};
+
+/// Integrates the formation forward with CVODE. Owns every SUNDIALS object
+/// (context, vector, matrix, linear solver, CVODE memory) and frees them in
+/// order. Not copyable; movable.
+///
+/// Usage: construct, reset(t0, q0, qN_dot0), then advance(t) to increasing
+/// output times (or run() for a whole list). A moved-from simulator may only
+/// be destroyed or assigned to.
+///
+/// Example (a feedback controller; an open-loop schedule ignores q, qN_dot):
+///
+///     coopdyn::ForwardSimulator sim(p, [&](double t, const coopdyn::Configuration& q,
+///                                          const coopdyn::WheelVector& w) { return controller(t, q, w); });
+///     sim.reset(0.0, q0, coopdyn::WheelVector::Zero());
+///     sim.setStopTime(10.0);
+///     for (int k = 1; k <= 100; ++k) log(sim.advance(0.1 * k));
+///     const coopdyn::IntegratorStatistics st = sim.statistics();
+class ForwardSimulator {
+ public:
+  /// @param p valid parameters (validated here: ParameterError otherwise)
+  /// @param torque the torque callable (must not be empty)
+  /// @param options validated here (IntegratorOptionError otherwise)
+  ForwardSimulator(const Parameters& p, TorqueFunction torque, const IntegratorOptions& options = {});
+  /// With a dynamic controller whose controller_states (0 to
+  /// kMaxControllerStates) own states are integrated with the plant.
+  /// @throws IntegratorOptionError for an empty controller or a bad count
+  ForwardSimulator(const Parameters& p, ControllerFunction controller, int controller_states,
+                   const IntegratorOptions& options = {});
+  ~ForwardSimulator();
+  ForwardSimulator(ForwardSimulator&&) noexcept;
+  ForwardSimulator& operator=(ForwardSimulator&&) noexcept;
+  ForwardSimulator(const ForwardSimulator&) = delete;
+  ForwardSimulator& operator=(const ForwardSimulator&) = delete;
+
+  /// (Re)starts the integration at t0 from (q0, q_N_dot0), zeroes the work
+  /// quadratures and the statistics. q0 may be any configuration; the model's
+  /// velocities follow from q_N_dot through D(q), so there is no constraint
+  /// to satisfy initially.
+  void reset(double t0, const Configuration& q0, const WheelVector& qN_dot0);
+  /// reset() with the controller's initial states z0 (size controller_states;
+  /// the three-argument reset() starts them at zero).
+  void reset(double t0, const Configuration& q0, const WheelVector& qN_dot0, const ControllerState& z0);
+
+  /// Integrates to t_out (>= time()) and returns the sample there. With
+  /// stop_time set, CVODE never evaluates the torques past it.
+  /// @throws IntegratorError if CVODE fails (flag name and time reached)
+  /// @throws whatever the torque callable threw, after CVODE has returned
+  SimulationSample advance(double t_out);
+
+  /// reset(t0, ...) then advance() to each of times (non-decreasing, >= t0),
+  /// with CVODE's stop time at times.back(): the torque callable is never
+  /// evaluated outside [t0, times.back()]. Returns one sample per time.
+  std::vector<SimulationSample> run(double t0, const Configuration& q0, const WheelVector& qN_dot0,
+                                    const std::vector<double>& times);
+
+  /// Forbids CVODE to step past t_stop (s) (CVodeSetStopTime) until the
+  /// next reset(): the torques are never evaluated after it. Advancing past
+  /// it raises IntegratorOptionError.
+  void setStopTime(double t_stop);
+
+  /// Times (s) at which the torques, or their first derivatives, jump: a
+  /// piecewise-defined schedule's knots (e.g. the task's profile
+  /// breakpoints, where the jerk and so the torque's slope jump). CVODE
+  /// stops exactly at each one and restarts there (CVodeReInit), so no step
+  /// straddles a kink; without this the error control still copes, but each
+  /// kink costs error-test failures and leaves an error far above the
+  /// tolerance, which an open-loop run then amplifies. (For a torque that
+  /// jumps, rather than kinks, the step ending at a breakpoint still sees the
+  /// value there, so CVODE shortens that step.) Kept across reset();
+  /// takes effect at the next reset(). Statistics add up over the restarts.
+  void setBreakpoints(std::vector<double> breakpoints);
+
+  /// The sample at the current output time (the last one returned).
+  SimulationSample current() const;
+  /// The current output time (s).
+  double time() const;
+  /// CVODE's counters since the last reset().
+  IntegratorStatistics statistics() const;
+  const IntegratorOptions& options() const;
+  const Parameters& parameters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One run of ForwardSimulator::run with its statistics.
+struct SimulationResult {
+  std::vector<SimulationSample> samples;
+  IntegratorStatistics statistics;
+};
+
+/// Convenience: simulates from (t0, q0, q_N_dot0) and samples at times,
+/// restarting CVODE at breakpoints (see ForwardSimulator::setBreakpoints).
+SimulationResult simulate(const Parameters& p, const TorqueFunction& torque, double t0,
+                          const Configuration& q0, const WheelVector& qN_dot0,
+                          const std::vector<double>& times, const IntegratorOptions& options = {},
+                          const std::vector<double>& breakpoints = {});
+
+}  // namespace coopdyn
