@@ -8,5 +8,6 @@
 
 #include "coopdyn/core.hpp"
 #include "coopdyn/paper.hpp"
+#include "coopdyn/pinned.hpp"
 #include "coopdyn/task.hpp"
 #include "coopdyn/control.hpp"

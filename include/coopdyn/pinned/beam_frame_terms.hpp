@@ -12,8 +12,8 @@
 #include <cmath>
 #include <limits>
 
-#include "coopdyn/parameters.hpp"
-#include "coopdyn/types.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 
 namespace coopdyn {
 namespace pinned {

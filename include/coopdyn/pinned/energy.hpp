@@ -2,11 +2,11 @@
 /// @file energy.hpp
 /// @brief Kinetic energy of the pinned beam (eq. 3.8 on its constraints).
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
 #include "coopdyn/pinned/robot_dynamics.hpp"
-#include "coopdyn/robot_velocities.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {

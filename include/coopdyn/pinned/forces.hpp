@@ -7,11 +7,11 @@
 #include <cmath>
 #include <limits>
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
 #include "coopdyn/pinned/kinematics.hpp"
-#include "coopdyn/robot_velocities.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {

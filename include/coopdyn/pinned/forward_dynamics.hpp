@@ -4,13 +4,13 @@
 /// and internal force under given torques, through the perpendicular set
 /// (docs/model.md, "The pinned beam").
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
 #include "coopdyn/pinned/kinematics.hpp"
 #include "coopdyn/pinned/robot_dynamics.hpp"
-#include "coopdyn/robot_velocities.hpp"
-#include "coopdyn/rolling_resistance.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {
@@ -41,7 +41,8 @@ using ForwardSolution = ForwardSolutionT<double>;
 ///        residual g . nu decay as exp(-k t) instead of persisting; 0 keeps
 ///        the exact acceleration-level condition (use it for inverse checks)
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedT>
-ForwardSolutionT<Scalar> forwardDynamicsSolution(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
+ForwardSolutionT<Scalar> forwardDynamicsSolution(const ParametersT<Scalar>& p,
+                                                 const Eigen::MatrixBase<DerivedQ>& q,
                                                  const Eigen::MatrixBase<DerivedV>& qN_dot,
                                                  const Eigen::MatrixBase<DerivedT>& tau,
                                                  const Scalar& width = Scalar(0),

@@ -11,13 +11,13 @@
 /// (internalForceTorque()). On the perpendicular set w = 0: the lateral wheel
 /// forces carry the internal force and the torques are unique.
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
 #include "coopdyn/pinned/kinematics.hpp"
 #include "coopdyn/pinned/robot_dynamics.hpp"
-#include "coopdyn/robot_velocities.hpp"
-#include "coopdyn/rolling_resistance.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {
@@ -36,7 +36,9 @@ struct AllocationT {
   Scalar internalForce = Scalar(0);  ///< s (N, tension positive), used by kInternalForce
 
   static AllocationT zeroInternalForce() { return AllocationT{}; }
-  static AllocationT prescribedInternalForce(const Scalar& s) { return AllocationT{AllocationRule::kInternalForce, s}; }
+  static AllocationT prescribedInternalForce(const Scalar& s) {
+    return AllocationT{AllocationRule::kInternalForce, s};
+  }
   static AllocationT minimumTorque() { return AllocationT{AllocationRule::kMinimumTorque, Scalar(0)}; }
 };
 using Allocation = AllocationT<double>;
@@ -84,7 +86,8 @@ struct TorqueFamilyT {
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedA>
 TorqueFamilyT<Scalar> torqueFamily(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                                    const Eigen::MatrixBase<DerivedV>& qN_dot,
-                                   const Eigen::MatrixBase<DerivedA>& qN_ddot, const Scalar& width = Scalar(0)) {
+                                   const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                   const Scalar& width = Scalar(0)) {
   const BeamFrameTermsT<Scalar> t(q);
   const RobotInertiasT<Scalar> k(p);
   const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);

@@ -20,10 +20,10 @@
 
 #include <cmath>
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
-#include "coopdyn/robot_velocities.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {
@@ -135,7 +135,8 @@ ConfigurationT<Scalar> generalizedVelocity(const ParametersT<Scalar>& p, const E
 /// q_ddot (9) of the pinned beam along a motion with wheel speeds q_N_dot
 /// and accelerations q_N_ddot: the time derivative of generalizedVelocity().
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedA>
-ConfigurationT<Scalar> generalizedAcceleration(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
+ConfigurationT<Scalar> generalizedAcceleration(const ParametersT<Scalar>& p,
+                                               const Eigen::MatrixBase<DerivedQ>& q,
                                                const Eigen::MatrixBase<DerivedV>& qN_dot,
                                                const Eigen::MatrixBase<DerivedA>& qN_ddot) {
   using std::cos;
@@ -171,7 +172,8 @@ ConfigurationT<Scalar> generalizedAcceleration(const ParametersT<Scalar>& p, con
 /// perpendicular set, where it is 5 (the two lateral rows' phi entries vanish
 /// with their x, y entries then parallel).
 template <typename Scalar, typename Derived>
-ConstraintJacobianT<Scalar> constraintJacobian(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& q) {
+ConstraintJacobianT<Scalar> constraintJacobian(const ParametersT<Scalar>& p,
+                                               const Eigen::MatrixBase<Derived>& q) {
   using std::cos;
   using std::sin;
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
@@ -207,7 +209,8 @@ ConstraintJacobianT<Scalar> constraintJacobian(const ParametersT<Scalar>& p, con
 /// J_p(q) q_dot (6, m/s and rad/s): how far a generalised velocity is from
 /// the pinned beam's constraints (rows as in constraintJacobian()).
 template <typename Scalar, typename DerivedQ, typename DerivedV>
-ConstraintVectorT<Scalar> constraintResidual(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
+ConstraintVectorT<Scalar> constraintResidual(const ParametersT<Scalar>& p,
+                                             const Eigen::MatrixBase<DerivedQ>& q,
                                              const Eigen::MatrixBase<DerivedV>& q_dot) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedV, 9);
   return pinned::constraintJacobian(p, q) * q_dot;

@@ -26,10 +26,10 @@
 /// A pin passes no moment, so each robot's yaw is decoupled from the beam:
 /// K is diagonal in omega_1, omega_2.
 
-#include "coopdyn/parameters.hpp"
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
 #include "coopdyn/pinned/kinematics.hpp"
-#include "coopdyn/types.hpp"
 
 namespace coopdyn {
 namespace pinned {
@@ -46,7 +46,8 @@ struct RobotInertiasT {
   explicit RobotInertiasT(const ParametersT<Scalar>& p) {
     const Scalar spin = Scalar(2) * p.Iz11 / (p.r * p.r);
     translation = p.m1 + Scalar(2) * p.m11 + spin;
-    yaw = p.Iz1 + p.m1 * p.l2 * p.l2 + Scalar(2) * p.Ix11 + Scalar(2) * p.m11 * p.l1 * p.l1 + spin * p.l1 * p.l1;
+    yaw = p.Iz1 + p.m1 * p.l2 * p.l2 + Scalar(2) * p.Ix11 + Scalar(2) * p.m11 * p.l1 * p.l1 +
+          spin * p.l1 * p.l1;
     beamHalf = p.m0 / Scalar(4);
     beamTurn = p.I0z / (p.l * p.l);
     mu = p.m1 * p.l2;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file pinned.hpp
-/// @brief Umbrella header of the pinned-beam model (namespace coopdyn::pinned):
+/// @brief Umbrella header of pinned/: the pinned-beam model (namespace coopdyn::pinned):
 /// a rigid beam on a pin above each robot's axle midpoint, the mechanism as
 /// it is built (docs/model.md, "The pinned beam").
 
