@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "csv_writer.hpp"
 
@@ -37,6 +38,53 @@ void ConfigWriter::write(const std::string& path) const {
   file.commit();
 }
 
+// ------------------------------------------------------------------ OptionList
+
+OptionList::OptionList(CLI::App& app, std::string group) : app_(&app), group_(std::move(group)) {}
+
+CLI::Option* OptionList::declare(CLI::Option* option, std::function<void(ConfigWriter&)> save) {
+  // CLI11 hides the options of an empty group: only a named group is set.
+  if (!group_.empty()) option->group(group_);
+  savers_.push_back(std::move(save));
+  return option;
+}
+
+CLI::Option* OptionList::add(const std::string& key, double& value, const std::string& help) {
+  return declare(app_->add_option("--" + key, value, help)->capture_default_str(),
+                 [key, &value](ConfigWriter& c) { c.set(key, value); });
+}
+
+CLI::Option* OptionList::add(const std::string& key, long& value, const std::string& help) {
+  return declare(app_->add_option("--" + key, value, help)->capture_default_str(),
+                 [key, &value](ConfigWriter& c) { c.set(key, static_cast<double>(value)); });
+}
+
+CLI::Option* OptionList::add(const std::string& key, std::string& value, const std::string& help) {
+  return declare(app_->add_option("--" + key, value, help)->capture_default_str(),
+                 [key, &value](ConfigWriter& c) {
+                   if (!value.empty()) c.set(key, value);
+                 });
+}
+
+CLI::Option* OptionList::addDerived(const std::string& key, double& value, const std::string& help) {
+  return declare(app_->add_option("--" + key, value, help), [key, &value](ConfigWriter& c) { c.set(key, value); });
+}
+
+CLI::Option* OptionList::addDerived(const std::string& key, std::string& value, const std::string& help) {
+  return declare(app_->add_option("--" + key, value, help), [key, &value](ConfigWriter& c) {
+    if (!value.empty()) c.set(key, value);
+  });
+}
+
+CLI::Option* OptionList::addList(const std::string& key, std::vector<double>& values, const std::string& help) {
+  return declare(app_->add_option("--" + key, values, help)->delimiter(','),
+                 [key, &values](ConfigWriter& c) { c.set(key, values); });
+}
+
+void OptionList::save(ConfigWriter& config) const {
+  for (const auto& save : savers_) save(config);
+}
+
 // ------------------------------------------------------------ ParameterOptions
 
 namespace {
@@ -47,32 +95,26 @@ const char* const kNNames[4] = {"N_11", "N_21", "N_12", "N_22"};
 ParameterOptions::ParameterOptions() : p_(Parameters::defaults()) {}
 
 void ParameterOptions::add(CLI::App& app) {
-  const std::string g = "Parameters";
-  const auto opt = [&](const char* name, double& x, const char* help) {
-    return app.add_option(std::string("--") + name, x, help)->capture_default_str()->group(g);
-  };
-  opt("m0", p_.m0, "beam mass (kg)");
-  opt("m1", p_.m1, "robot frame mass (kg)");
-  opt("m11", p_.m11, "drive-wheel mass (kg)");
-  I0zOption_ = opt("I0z", p_.I0z, "beam inertia about the vertical through M (kg m^2); default m0 l^2/12");
-  opt("Iz1", p_.Iz1, "frame inertia about its vertical mass-centre axis (kg m^2)");
-  Iz11Option_ = opt("Iz11", p_.Iz11, "wheel inertia about its axle (kg m^2); default m11 r^2/2");
-  Ix11Option_ = opt("Ix11", p_.Ix11, "wheel inertia about a vertical diameter (kg m^2); default m11 r^2/4");
-  opt("r", p_.r, "wheel radius (m)");
-  opt("l", p_.l, "distance A_1 A_2 between the beam's attachment points (m)");
-  opt("l1", p_.l1, "half the track of a robot (m)");
-  opt("l2", p_.l2, "frame mass centre behind the axle, either sign (m)");
+  options_ = OptionList(app, "Parameters");
+  OptionList& o = options_;
+  o.add("m0", p_.m0, "beam mass (kg)");
+  o.add("m1", p_.m1, "robot frame mass (kg)");
+  o.add("m11", p_.m11, "drive-wheel mass (kg)");
+  I0zOption_ = o.add("I0z", p_.I0z, "beam inertia about the vertical through M (kg m^2); default m0 l^2/12");
+  o.add("Iz1", p_.Iz1, "frame inertia about its vertical mass-centre axis (kg m^2)");
+  Iz11Option_ = o.add("Iz11", p_.Iz11, "wheel inertia about its axle (kg m^2); default m11 r^2/2");
+  Ix11Option_ = o.add("Ix11", p_.Ix11, "wheel inertia about a vertical diameter (kg m^2); default m11 r^2/4");
+  o.add("r", p_.r, "wheel radius (m)");
+  o.add("l", p_.l, "distance A_1 A_2 between the beam's attachment points (m)");
+  o.add("l1", p_.l1, "half the track of a robot (m)");
+  o.add("l2", p_.l2, "frame mass centre behind the axle, either sign (m)");
+  for (int i = 0; i < 4; ++i) o.add(kFNames[i], p_.f(i), "rolling-resistance lever arm of that wheel (m)");
   for (int i = 0; i < 4; ++i) {
-    opt(kFNames[i], p_.f(i), "rolling-resistance lever arm of that wheel (m)");
-  }
-  for (int i = 0; i < 4; ++i) {
-    nOptions_[i] = app.add_option(std::string("--") + kNNames[i], p_.N(i),
-                                  "normal load on that wheel (N); default g (m0/2 + m1 + 2 m11)/2")
-                       ->group(g);
+    nOptions_[i] = o.addDerived(kNNames[i], p_.N(i), "normal load on that wheel (N); default g (m0/2 + m1 + 2 m11)/2");
   }
 }
 
-Parameters ParameterOptions::resolve() const {
+Parameters ParameterOptions::resolve() {
   Parameters p = p_;
   const auto given = [](const CLI::Option* o) { return o != nullptr && o->count() > 0; };
   if (!given(I0zOption_)) p.I0z = p.m0 * p.l * p.l / 12.0;
@@ -80,26 +122,11 @@ Parameters ParameterOptions::resolve() const {
   if (!given(Ix11Option_)) p.Ix11 = p.m11 * p.r * p.r / 4.0;
   const double N = p.staticWheelLoad();
   for (int i = 0; i < 4; ++i) {
-    if (nOptions_[i] == nullptr || nOptions_[i]->count() == 0) p.N(i) = N;
+    if (!given(nOptions_[i])) p.N(i) = N;
   }
   p.validate();
+  p_ = p;
   return p;
-}
-
-void ParameterOptions::save(ConfigWriter& c, const Parameters& p) {
-  c.set("m0", p.m0);
-  c.set("m1", p.m1);
-  c.set("m11", p.m11);
-  c.set("I0z", p.I0z);
-  c.set("Iz1", p.Iz1);
-  c.set("Iz11", p.Iz11);
-  c.set("Ix11", p.Ix11);
-  c.set("r", p.r);
-  c.set("l", p.l);
-  c.set("l1", p.l1);
-  c.set("l2", p.l2);
-  for (int i = 0; i < 4; ++i) c.set(kFNames[i], p.f(i));
-  for (int i = 0; i < 4; ++i) c.set(kNNames[i], p.N(i));
 }
 
 // ----------------------------------------------------------------- TaskOptions
@@ -127,29 +154,19 @@ TaskOptions::TaskOptions() {
 }
 
 void TaskOptions::add(CLI::App& app) {
-  const std::string g = "Task";
-  app.add_option("--formation", formation_, "tandem (beam along the path) or abreast (beam across)")
-      ->capture_default_str()
-      ->group(g);
-  app.add_option("--v_initial", vInitial_, "M's speed at t = 0 (m/s)")->capture_default_str()->group(g);
-  app.add_option("--v_segments", vSegments_,
-                 "speed profile: pairs T target (s, m/s); each moves smoothly to target over T")
-      ->delimiter(',')
-      ->group(g);
-  app.add_option("--omega_initial", omegaInitial_, "M's path turn rate at t = 0 (rad/s)")
-      ->capture_default_str()
-      ->group(g);
-  app.add_option("--omega_segments", omegaSegments_,
-                 "turn-rate profile: pairs T target (s, rad/s); each moves smoothly to target over T")
-      ->delimiter(',')
-      ->group(g);
-  app.add_option("--x0", x0_, "x_M at t = 0 (m)")->capture_default_str()->group(g);
-  app.add_option("--y0", y0_, "y_M at t = 0 (m)")->capture_default_str()->group(g);
-  app.add_option("--theta0", theta0_, "M's path heading at t = 0 (rad)")->capture_default_str()->group(g);
-  durationOption_ =
-      app.add_option("--duration", duration_, "length of the run (s); default: the end of the longer profile")
-          ->group(g);
-  app.add_option("--rate", rate_, "sample rate of the output (Hz)")->capture_default_str()->group(g);
+  options_ = OptionList(app, "Task");
+  OptionList& o = options_;
+  o.add("formation", formation_, "tandem (beam along the path) or abreast (beam across)");
+  o.add("v_initial", vInitial_, "M's speed at t = 0 (m/s)");
+  o.addList("v_segments", vSegments_, "speed profile: pairs T target (s, m/s); each moves smoothly to target over T");
+  o.add("omega_initial", omegaInitial_, "M's path turn rate at t = 0 (rad/s)");
+  o.addList("omega_segments", omegaSegments_,
+            "turn-rate profile: pairs T target (s, rad/s); each moves smoothly to target over T");
+  o.add("x0", x0_, "x_M at t = 0 (m)");
+  o.add("y0", y0_, "y_M at t = 0 (m)");
+  o.add("theta0", theta0_, "M's path heading at t = 0 (rad)");
+  durationOption_ = o.addDerived("duration", duration_, "length of the run (s); default: the end of the longer profile");
+  o.add("rate", rate_, "sample rate of the output (Hz)");
 }
 
 namespace {
@@ -178,7 +195,7 @@ VelocityProfile buildProfile(const char* name, double initial, const std::vector
 }
 }  // namespace
 
-Task TaskOptions::resolve() const {
+Task TaskOptions::resolve() {
   Task task;
   task.formation = parseFormation(formation_);
   task.v = buildProfile("v_segments", vInitial_, vSegments_);
@@ -195,30 +212,18 @@ Task TaskOptions::resolve() const {
     }
   }
   task.validate();
+  formation_ = formationName(task.formation);
+  vInitial_ = task.v.initialValue();
+  vSegments_ = flattenSegments(task.v);
+  omegaInitial_ = task.omega.initialValue();
+  omegaSegments_ = flattenSegments(task.omega);
+  duration_ = task.duration;
   return task;
 }
 
 double TaskOptions::rate() const {
-  if (!std::isfinite(rate_) || !(rate_ > 0.0)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "task: rate = " << rate_ << " must be finite and > 0 Hz";
-    throw TrajectoryError(os.str());
-  }
+  requireSampleRate(rate_);
   return rate_;
-}
-
-void TaskOptions::save(ConfigWriter& c, const Task& task, double rate) {
-  c.set("formation", std::string(formationName(task.formation)));
-  c.set("v_initial", task.v.initialValue());
-  c.set("v_segments", flattenSegments(task.v));
-  c.set("omega_initial", task.omega.initialValue());
-  c.set("omega_segments", flattenSegments(task.omega));
-  c.set("x0", task.x0);
-  c.set("y0", task.y0);
-  c.set("theta0", task.theta0);
-  c.set("duration", task.duration);
-  c.set("rate", rate);
 }
 
 // ----------------------------------------------------------- ConfigFileOptions

@@ -5,13 +5,23 @@
 /// formation, start pose, duration, sample rate), `--config FILE` /
 /// `--save-config FILE`, and running an app with one-line errors.
 ///
+/// Each option is declared once, in an OptionList: the declaration gives the
+/// command-line option `--key`, the config-file key `key` (the same name) and
+/// the variable it is bound to; --save-config writes every declared option
+/// from its variable, in the order of declaration. Options that are not
+/// configuration (`--out`, `--quiet`, `--save-config`) are added to the
+/// CLI::App directly.
+///
 /// Pattern for a subcommand (see inverse_command.cpp):
 ///
-///     struct MyOptions { ParameterOptions params; TaskOptions task; ConfigFileOptions config; ... };
+///     struct MyOptions { ParameterOptions params; TaskOptions task; ConfigFileOptions config;
+///                        OptionList own; double width = 0.0; ... };
 ///     void addMyCommand(CLI::App& app) {
 ///       CLI::App* sub = app.add_subcommand("my", "...");
 ///       auto o = std::make_shared<MyOptions>();   // outlives parsing: owned by the callback
 ///       o->params.add(*sub); o->task.add(*sub); o->config.add(*sub);
+///       o->own = OptionList(*sub, "My");
+///       o->own.add("width", o->width, "...");
 ///       sub->callback([o] { ...; o->params.resolve(); o->task.resolve(); ... });
 ///     }
 ///
@@ -22,6 +32,7 @@
 
 #include <CLI/CLI.hpp>
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,6 +62,37 @@ class ConfigWriter {
   std::string text_;
 };
 
+/// Options declared once: add() registers `--key` in the app (in the list's
+/// group) bound to a variable, and save() writes `key = value` for every
+/// declared option from its variable, in the order of declaration. A string
+/// option that is empty is not written (empty means "not given").
+class OptionList {
+ public:
+  OptionList() = default;
+  /// Options of `app`, shown under `group` in --help (no group if empty).
+  OptionList(CLI::App& app, std::string group);
+
+  /// `--key` bound to `value`; --help shows its default.
+  CLI::Option* add(const std::string& key, double& value, const std::string& help);
+  CLI::Option* add(const std::string& key, long& value, const std::string& help);
+  CLI::Option* add(const std::string& key, std::string& value, const std::string& help);
+  /// `--key` bound to `value`, whose default follows from other options
+  /// (the help text says how), so --help shows none.
+  CLI::Option* addDerived(const std::string& key, double& value, const std::string& help);
+  CLI::Option* addDerived(const std::string& key, std::string& value, const std::string& help);
+  /// `--key` bound to comma-separated numbers.
+  CLI::Option* addList(const std::string& key, std::vector<double>& values, const std::string& help);
+
+  /// Writes every declared option's current value to the config.
+  void save(ConfigWriter& config) const;
+
+ private:
+  CLI::Option* declare(CLI::Option* option, std::function<void(ConfigWriter&)> save);
+  CLI::App* app_ = nullptr;
+  std::string group_;
+  std::vector<std::function<void(ConfigWriter&)>> savers_;
+};
+
 /// Options for every physical parameter, named with the paper's symbols:
 /// --m0 --m1 --m11 --I0z --Iz1 --Iz11 --Ix11 --r --l --l1 --l2
 /// --f_11 --f_21 --f_12 --f_22 --N_11 --N_21 --N_12 --N_22 (SI units).
@@ -64,13 +106,15 @@ class ParameterOptions {
   ParameterOptions();
   /// Registers the options in `app` (group "Parameters").
   void add(CLI::App& app);
-  /// The effective parameters after parsing; throws ParameterError naming the field.
-  Parameters resolve() const;
-  /// Writes every parameter of `p` to the config (all N_ij explicitly).
-  static void save(ConfigWriter& config, const Parameters& p);
+  /// The effective parameters after parsing; throws ParameterError naming the
+  /// field. They become the options' values, so save() writes them.
+  Parameters resolve();
+  /// Writes every parameter option (all N_ij explicitly) to the config.
+  void save(ConfigWriter& config) const { options_.save(config); }
 
  private:
   Parameters p_;
+  OptionList options_;
   std::array<CLI::Option*, 4> nOptions_{};
   CLI::Option* I0zOption_ = nullptr;
   CLI::Option* Iz11Option_ = nullptr;
@@ -89,12 +133,13 @@ class TaskOptions {
   TaskOptions();
   /// Registers the options in `app` (group "Task").
   void add(CLI::App& app);
-  /// The effective task after parsing; throws TrajectoryError naming the problem.
-  Task resolve() const;
+  /// The effective task after parsing; throws TrajectoryError naming the
+  /// problem. Its values become the options' values, so save() writes them.
+  Task resolve();
   /// The sample rate (Hz); throws TrajectoryError unless finite and > 0.
   double rate() const;
-  /// Writes every task option of `task` and the rate to the config.
-  static void save(ConfigWriter& config, const Task& task, double rate);
+  /// Writes every task option and the rate to the config.
+  void save(ConfigWriter& config) const { options_.save(config); }
 
  private:
   std::string formation_;
@@ -103,6 +148,7 @@ class TaskOptions {
   double x0_ = 0.0, y0_ = 0.0, theta0_ = 0.0;
   double duration_ = 0.0;
   double rate_ = 1000.0;
+  OptionList options_;
   CLI::Option* durationOption_ = nullptr;
 };
 

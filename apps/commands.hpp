@@ -1,26 +1,17 @@
 #pragma once
 /// @file commands.hpp
-/// @brief The registry of `coopdyn` subcommands. Each subcommand lives in its
-/// own source file apps/<name>_command.cpp (picked up by apps/CMakeLists.txt)
-/// and registers itself, so adding one touches no shared file:
-///
-///     namespace coopdyn::cli {
-///     void addSimulateCommand(CLI::App& app) { CLI::App* sub = app.add_subcommand("simulate", "..."); ... }
-///     namespace { const bool kRegistered = registerCommand("simulate", &addSimulateCommand); }
-///     }
+/// @brief The `coopdyn` subcommands, one source file each
+/// (apps/<name>_command.cpp); main.cpp adds them to the app.
 
 #include <CLI/CLI.hpp>
 
 namespace coopdyn::cli {
 
-/// Adds one subcommand to the main app.
-using CommandFactory = void (*)(CLI::App& app);
-
-/// Registers a subcommand factory under its name (called from a namespace-
-/// scope initializer of the command's source file); returns true.
-bool registerCommand(const char* name, CommandFactory factory);
-
-/// Calls every registered factory on `app`, in alphabetical order of name.
-void addRegisteredCommands(CLI::App& app);
+/// `coopdyn inverse`: the task's inverse kinematics and dynamics (inverse_command.cpp).
+void addInverseCommand(CLI::App& app);
+/// `coopdyn simulate`: open-loop forward dynamics with CVODE (simulate_command.cpp).
+void addSimulateCommand(CLI::App& app);
+/// `coopdyn track`: a tracking controller against the CVODE simulation (track_command.cpp).
+void addTrackCommand(CLI::App& app);
 
 }  // namespace coopdyn::cli

@@ -4,26 +4,12 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
 
 namespace coopdyn::cli {
-
-void appendDouble(std::string& out, double x) {
-  char buf[40];
-  // chars_format::general with a precision behaves as printf's %.17g.
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
-  out.append(buf, r.ptr);
-}
-
-std::string formatDouble(double x) {
-  std::string s;
-  appendDouble(s, x);
-  return s;
-}
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("output file: empty path");

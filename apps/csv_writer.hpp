@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/format.hpp"
 
 namespace coopdyn::cli {
 
@@ -24,12 +25,8 @@ class OutputError : public coopdyn::Error {
   using coopdyn::Error::Error;
 };
 
-/// Formats x as printf's "%.17g" does (enough digits to read back the same
-/// double), appending to out. Uses std::to_chars, much faster than snprintf.
-void appendDouble(std::string& out, double x);
-
-/// "%.17g" of x as a string.
-std::string formatDouble(double x);
+using coopdyn::appendDouble;
+using coopdyn::formatDouble;
 
 /// A file written through a temporary sibling and renamed into place.
 class AtomicFile {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <CLI/CLI.hpp>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,8 +22,9 @@ struct InverseOptions {
   ParameterOptions params;
   TaskOptions task;
   ConfigFileOptions config;
+  OptionList own;
   std::string out = "inverse.csv";
-  double resistanceWidth = 0.0;  // rad/s; 0 = the model's exact sign
+  double resistance_width = 0.0;  // rad/s; 0 = the model's exact sign
 };
 
 /// The CSV columns: the 22 of issue 3 in their order, then the extras.
@@ -42,17 +42,14 @@ std::vector<std::string> inverseColumns() {
   // clang-format on
 }
 
-void runInverse(const InverseOptions& o) {
+void runInverse(InverseOptions& o) {
   const Parameters p = o.params.resolve();
   const Task task = o.task.resolve();
   const double rate = o.task.rate();
-  if (!std::isfinite(o.resistanceWidth) || o.resistanceWidth < 0.0) {
-    std::ostringstream value;
-    value.precision(17);
-    value << "= " << o.resistanceWidth << " must be finite and >= 0 (rad/s)";
-    throw ParameterError("resistance_width", value.str());
+  if (!isFiniteNonNegative(o.resistance_width)) {
+    throw ParameterError("resistance_width", mustBeFiniteNonNegative(o.resistance_width, "(rad/s)"));
   }
-  const Trajectory trajectory(p, task, o.resistanceWidth);
+  const Trajectory trajectory(p, task, o.resistance_width);
   const long n = trajectory.sampleCount(rate);
 
   // Both outputs are complete before either appears (temporary files, then rename).
@@ -81,13 +78,15 @@ void runInverse(const InverseOptions& o) {
     ConfigWriter config;
     config.comment("coopdyn inverse: the complete effective configuration (SI units).");
     config.comment("Run again with: coopdyn inverse --config <this file> --out <file.csv>");
-    ParameterOptions::save(config, p);
-    TaskOptions::save(config, task, rate);
-    config.set("resistance_width", o.resistanceWidth);
+    o.params.save(config);
+    o.task.save(config);
+    o.own.save(config);
     config.write(o.config.savePath());
   }
   csv.commit();
 }
+
+}  // namespace
 
 void addInverseCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
@@ -99,15 +98,11 @@ void addInverseCommand(CLI::App& app) {
   o->task.add(*sub);
   o->config.add(*sub);
   sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
-  sub->add_option("--resistance_width", o->resistanceWidth,
-                  "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "
-                  "Give coopdyn simulate's width (default 0.01) to get torques it reproduces open loop")
-      ->capture_default_str();
+  o->own = OptionList(*sub, "");
+  o->own.add("resistance_width", o->resistance_width,
+             "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "
+             "Give coopdyn simulate's width (default 0.01) to get torques it reproduces open loop");
   sub->callback([o] { runInverse(*o); });
 }
-
-const bool kRegistered = registerCommand("inverse", &addInverseCommand);
-
-}  // namespace
 
 }  // namespace coopdyn::cli

@@ -191,10 +191,11 @@ struct SimulateOptions {
   ParameterOptions params;
   TaskOptions task;
   ConfigFileOptions config;
+  OptionList own;
   std::string out = "simulate.csv";
   std::string torques;  // empty: the task's analytic inverse dynamics
   std::string interpolation = "hermite";
-  std::string method = "adams";
+  std::string method = integrationMethodName(IntegrationMethod::kAdams);
   IntegratorOptions integrator;
   bool quiet = false;
 };
@@ -207,12 +208,12 @@ std::vector<std::string> simulateColumns() {
           "tau_11",    "tau_21",    "tau_12",     "tau_22",     "E"};
 }
 
-void runSimulate(const SimulateOptions& o) {
+void runSimulate(SimulateOptions& o) {
   const Parameters p = o.params.resolve();
   const Task task = o.task.resolve();
   const double rate = o.task.rate();
   IntegratorOptions options = o.integrator;
-  options.method = o.method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
+  options.method = parseIntegrationMethod(o.method);
   // The analytic torques use the integrator's resistance law, so that they
   // reproduce the task exactly (up to the integration error).
   const Trajectory trajectory(p, task, options.resistance_width);
@@ -278,17 +279,9 @@ void runSimulate(const SimulateOptions& o) {
     ConfigWriter config;
     config.comment("coopdyn simulate: the complete effective configuration (SI units).");
     config.comment("Run again with: coopdyn simulate --config <this file> --out <file.csv>");
-    ParameterOptions::save(config, p);
-    TaskOptions::save(config, task, rate);
-    if (!o.torques.empty()) config.set("torques", o.torques);
-    config.set("interpolation", o.interpolation);
-    config.set("method", o.method);
-    config.set("rtol", options.relative_tolerance);
-    config.set("atol", options.absolute_tolerance);
-    config.set("max_steps", static_cast<double>(options.max_steps));
-    config.set("max_step", options.max_step);
-    config.set("initial_step", options.initial_step);
-    config.set("resistance_width", options.resistance_width);
+    o.params.save(config);
+    o.task.save(config);
+    o.own.save(config);
     config.write(o.config.savePath());
   }
   csv.commit();
@@ -308,6 +301,8 @@ void runSimulate(const SimulateOptions& o) {
   }
 }
 
+}  // namespace
+
 void addSimulateCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "simulate",
@@ -319,49 +314,29 @@ void addSimulateCommand(CLI::App& app) {
   o->task.add(*sub);
   o->config.add(*sub);
   sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
-  const char* group = "Simulation";
-  sub->add_option("--torques", o->torques,
-                  "torque CSV (columns t, tau_11, tau_21, tau_12, tau_22, e.g. from `coopdyn inverse`); "
-                  "default: the task's analytic inverse dynamics, evaluated at every step")
-      ->group(group);
-  sub->add_option("--interpolation", o->interpolation,
-                  "between the torque file's samples: hermite (C1 cubic, slopes from the parabola through "
-                  "three samples, O(h^3)) or linear (O(h^2))")
-      ->check(CLI::IsMember({"hermite", "linear"}))
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--method", o->method, "adams (non-stiff, fixed-point iteration) or bdf (dense Newton)")
-      ->check(CLI::IsMember({"adams", "bdf"}))
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--rtol", o->integrator.relative_tolerance, "CVODE relative tolerance")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--atol", o->integrator.absolute_tolerance, "CVODE absolute tolerance")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--max_steps", o->integrator.max_steps, "maximum CVODE steps between two output samples")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--max_step", o->integrator.max_step, "largest step size (s), 0 = no limit")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--initial_step", o->integrator.initial_step, "first step size (s), 0 = CVODE's estimate")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_option("--resistance_width", o->integrator.resistance_width,
-                  "rolling-resistance regularisation sign(w) ~ tanh(w / width) (rad/s), 0 = exact sign; "
-                  "the analytic torques use the same law. `coopdyn inverse` uses the exact sign unless given "
-                  "the same --resistance_width: the exact sign cannot be followed from rest (stiction), near "
-                  "rest the two laws differ by up to N f, and an open-loop run amplifies that")
-      ->capture_default_str()
-      ->group(group);
-  sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group(group);
+  OptionList& own = o->own = OptionList(*sub, "Simulation");
+  IntegratorOptions& i = o->integrator;
+  own.addDerived("torques", o->torques,
+                 "torque CSV (columns t, tau_11, tau_21, tau_12, tau_22, e.g. from `coopdyn inverse`); "
+                 "default: the task's analytic inverse dynamics, evaluated at every step");
+  own.add("interpolation", o->interpolation,
+          "between the torque file's samples: hermite (C1 cubic, slopes from the parabola through "
+          "three samples, O(h^3)) or linear (O(h^2))")
+      ->check(CLI::IsMember({"hermite", "linear"}));
+  own.add("method", o->method, "adams (non-stiff, fixed-point iteration) or bdf (dense Newton)")
+      ->check(CLI::IsMember(integrationMethodNames()));
+  own.add("rtol", i.relative_tolerance, "CVODE relative tolerance");
+  own.add("atol", i.absolute_tolerance, "CVODE absolute tolerance");
+  own.add("max_steps", i.max_steps, "maximum CVODE steps between two output samples");
+  own.add("max_step", i.max_step, "largest step size (s), 0 = no limit");
+  own.add("initial_step", i.initial_step, "first step size (s), 0 = CVODE's estimate");
+  own.add("resistance_width", i.resistance_width,
+          "rolling-resistance regularisation sign(w) ~ tanh(w / width) (rad/s), 0 = exact sign; "
+          "the analytic torques use the same law. `coopdyn inverse` uses the exact sign unless given "
+          "the same --resistance_width: the exact sign cannot be followed from rest (stiction), near "
+          "rest the two laws differ by up to N f, and an open-loop run amplifies that");
+  sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group("Simulation");
   sub->callback([o] { runSimulate(*o); });
 }
-
-const bool kRegistered = registerCommand("simulate", &addSimulateCommand);
-
-}  // namespace
 
 }  // namespace coopdyn::cli

@@ -27,14 +27,35 @@ namespace coopdyn::cli {
 
 namespace {
 
+/// The documented experiment (the command's defaults): every parameter 20 %
+/// wrong, the adaptive controller's beam mass estimate at 0 kg, each wheel
+/// 0.2 rad and 1 rad/s ahead of the reference at t = 0, with gains that meet
+/// 1e-3 rad RMS on the default task.
+TrackingOptions experiment() {
+  TrackingOptions t;
+  t.kp = 900.0;  // critically damped with kd at 30 rad/s
+  t.kd = 60.0;
+  t.lambda = 20.0;
+  t.kD = 10.0;
+  t.gamma = 10.0;
+  t.parameter_error = 0.2;
+  t.beam_mass_estimate = 0.0;
+  t.angle_offset = 0.2;
+  t.speed_offset = 1.0;
+  return t;
+}
+
 struct TrackOptions {
   ParameterOptions params;
   TaskOptions task;
   ConfigFileOptions config;
-  TrackingOptions tracking;
-  std::string controller = "adaptive-slotine-li";
-  std::string method = "bdf";
-  double controllerWidth = kDefaultResistanceWidth;
+  OptionList own;
+  TrackingOptions tracking = experiment();
+  std::string controller = trackingControllerName(TrackingController::kAdaptiveSlotineLi);
+  // BDF: K_D over the wheel-spin inertia Iz11 makes the loop stiff (at 1e-10,
+  // about 95 000 Adams steps against 3 500 BDF steps on the default run).
+  std::string method = integrationMethodName(IntegrationMethod::kBdf);
+  double controller_width = kDefaultResistanceWidth;
   CLI::Option* controllerWidthOption = nullptr;
   std::string out = "track.csv";
   bool quiet = false;
@@ -63,11 +84,11 @@ void runTrack(TrackOptions& o) {
   TrackingOptions tracking = o.tracking;
   tracking.controller = parseTrackingController(o.controller);
   tracking.rate = o.task.rate();
-  tracking.integrator.method = o.method == "adams" ? IntegrationMethod::kAdams : IntegrationMethod::kBdf;
+  tracking.integrator.method = parseIntegrationMethod(o.method);
   // --controller_width defaults to the plant's --resistance_width: the
   // matched model under which the adaptive loop's V cannot increase.
-  tracking.controllerResistanceWidth =
-      o.controllerWidthOption->count() > 0 ? o.controllerWidth : tracking.integrator.resistance_width;
+  if (o.controllerWidthOption->count() == 0) o.controller_width = tracking.integrator.resistance_width;
+  tracking.controller_resistance_width = o.controller_width;
 
   const auto begin = std::chrono::steady_clock::now();
   const TrackingResult result = simulateTracking(p, task, tracking);
@@ -76,16 +97,16 @@ void runTrack(TrackOptions& o) {
   CsvWriter csv(o.out, trackColumns());
   for (const TrackingSample& s : result.samples) {
     csv.add(s.t);
-    for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) csv.add(s.qRef(c));
+    for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) csv.add(s.q_ref(c));
     for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) csv.add(s.q(c));
-    csv.add(s.qRef(kXM));
-    csv.add(s.qRef(kYM));
+    csv.add(s.q_ref(kXM));
+    csv.add(s.q_ref(kYM));
     csv.add(s.q(kXM));
     csv.add(s.q(kYM));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.tau(i));
     for (int k = 0; k < kNumDynamicParameters; ++k) csv.add(s.thetaHat(k));
     for (int k = 0; k < kNumDynamicParameters; ++k) csv.add(result.theta(k));
-    for (int c : {kPhi, kBeta1, kBeta2}) csv.add(s.qRef(c));
+    for (int c : {kPhi, kBeta1, kBeta2}) csv.add(s.q_ref(c));
     for (int c : {kPhi, kBeta1, kBeta2}) csv.add(s.q(c));
     csv.add(s.lyapunov);
     csv.endRow();
@@ -95,23 +116,9 @@ void runTrack(TrackOptions& o) {
     ConfigWriter config;
     config.comment("coopdyn track: the complete effective configuration (SI units).");
     config.comment("Run again with: coopdyn track --config <this file> --out <file.csv>");
-    ParameterOptions::save(config, p);
-    TaskOptions::save(config, task, tracking.rate);
-    config.set("controller", o.controller);
-    config.set("ct_kp", tracking.kp);
-    config.set("ct_kd", tracking.kd);
-    config.set("sl_lambda", tracking.lambda);
-    config.set("sl_kD", tracking.kD);
-    config.set("gamma", tracking.gamma);
-    config.set("parameter_error", tracking.parameterError);
-    config.set("beam_mass_estimate", tracking.beamMassEstimate);
-    config.set("angle_offset", tracking.angleOffset);
-    config.set("speed_offset", tracking.speedOffset);
-    config.set("method", o.method);
-    config.set("rtol", tracking.integrator.relative_tolerance);
-    config.set("atol", tracking.integrator.absolute_tolerance);
-    config.set("resistance_width", tracking.integrator.resistance_width);
-    config.set("controller_width", tracking.controllerResistanceWidth);
+    o.params.save(config);
+    o.task.save(config);
+    o.own.save(config);
     config.write(o.config.savePath());
   }
   csv.commit();
@@ -140,6 +147,8 @@ void runTrack(TrackOptions& o) {
   }
 }
 
+}  // namespace
+
 void addTrackCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "track",
@@ -152,64 +161,32 @@ void addTrackCommand(CLI::App& app) {
   o->task.add(*sub);
   o->config.add(*sub);
   sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
-  const char* g = "Tracking";
+  OptionList& own = o->own = OptionList(*sub, "Tracking");
   TrackingOptions& t = o->tracking;
-  sub->add_option("--controller", o->controller, "computed-torque, slotine-li or adaptive-slotine-li")
-      ->check(CLI::IsMember({"computed-torque", "slotine-li", "adaptive-slotine-li"}))
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--ct_kp", t.kp, "computed torque: K_p (1/s^2), every wheel")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--ct_kd", t.kd, "computed torque: K_d (1/s), every wheel")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--sl_lambda", t.lambda, "Slotine-Li (both): Lambda (1/s), s = e_dot + Lambda e")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--sl_kD", t.kD, "Slotine-Li (both): K_D (N m s/rad)")->capture_default_str()->group(g);
-  sub->add_option("--gamma", t.gamma,
-                  "adaptive: Gamma = gamma diag(theta_k^2), theta of the wrong model (1/(J s))")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--parameter_error", t.parameterError,
-                  "every dynamic parameter of the controller's model off by this fraction, signs alternating "
-                  "(r and l1 stay right)")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--beam_mass_estimate", t.beamMassEstimate, "adaptive: initial estimate of m0 (kg)")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--angle_offset", t.angleOffset, "initial wheel-angle error on every wheel (rad)")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--speed_offset", t.speedOffset, "initial wheel-speed error on every wheel (rad/s)")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--method", o->method, "CVODE method: bdf (the loop is stiff) or adams")
-      ->check(CLI::IsMember({"adams", "bdf"}))
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--rtol", t.integrator.relative_tolerance, "CVODE relative tolerance")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--atol", t.integrator.absolute_tolerance, "CVODE absolute tolerance")
-      ->capture_default_str()
-      ->group(g);
-  sub->add_option("--resistance_width", t.integrator.resistance_width,
-                  "the plant's rolling-resistance regularisation tanh(w / width) (rad/s), 0 = exact sign")
-      ->capture_default_str()
-      ->group(g);
+  own.add("controller", o->controller, "computed-torque, slotine-li or adaptive-slotine-li")
+      ->check(CLI::IsMember(trackingControllerNames()));
+  own.add("ct_kp", t.kp, "computed torque: K_p (1/s^2), every wheel");
+  own.add("ct_kd", t.kd, "computed torque: K_d (1/s), every wheel");
+  own.add("sl_lambda", t.lambda, "Slotine-Li (both): Lambda (1/s), s = e_dot + Lambda e");
+  own.add("sl_kD", t.kD, "Slotine-Li (both): K_D (N m s/rad)");
+  own.add("gamma", t.gamma, "adaptive: Gamma = gamma diag(theta_k^2), theta of the wrong model (1/(J s))");
+  own.add("parameter_error", t.parameter_error,
+          "every dynamic parameter of the controller's model off by this fraction, signs alternating "
+          "(r and l1 stay right)");
+  own.add("beam_mass_estimate", t.beam_mass_estimate, "adaptive: initial estimate of m0 (kg)");
+  own.add("angle_offset", t.angle_offset, "initial wheel-angle error on every wheel (rad)");
+  own.add("speed_offset", t.speed_offset, "initial wheel-speed error on every wheel (rad/s)");
+  own.add("method", o->method, "CVODE method: bdf (the loop is stiff) or adams")
+      ->check(CLI::IsMember(integrationMethodNames()));
+  own.add("rtol", t.integrator.relative_tolerance, "CVODE relative tolerance");
+  own.add("atol", t.integrator.absolute_tolerance, "CVODE absolute tolerance");
+  own.add("resistance_width", t.integrator.resistance_width,
+          "the plant's rolling-resistance regularisation tanh(w / width) (rad/s), 0 = exact sign");
   o->controllerWidthOption =
-      sub->add_option("--controller_width", o->controllerWidth,
-                      "the controllers' resistance width (rad/s); default: --resistance_width (matched)")
-          ->group(g);
-  sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group(g);
+      own.addDerived("controller_width", o->controller_width,
+                     "the controllers' resistance width (rad/s); default: --resistance_width (matched)");
+  sub->add_flag("--quiet", o->quiet, "do not print the run summary")->configurable(false)->group("Tracking");
   sub->callback([o] { runTrack(*o); });
 }
-
-const bool kRegistered = registerCommand("track", &addTrackCommand);
-
-}  // namespace
 
 }  // namespace coopdyn::cli

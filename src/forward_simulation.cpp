@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "coopdyn/core/format.hpp"
 #include "coopdyn/paper/energy.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
@@ -44,13 +45,6 @@ static_assert(std::is_same<sunrealtype, double>::value,
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInfinity = std::numeric_limits<double>::infinity();
-
-std::string formatDouble(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 // CVodeGetReturnFlagName returns a malloc'ed string the caller frees.
 std::string cvodeFlagName(int flag) {

@@ -14,7 +14,23 @@ namespace {
 // Wheel-angle RMS bound of the issue, over the second half of the task.
 constexpr double kRmsBound = 1e-3;
 
-TrackingResult run(TrackingController c, const TrackingOptions& base = {}) {
+// The experiment of the issue (also `coopdyn track`'s defaults): every
+// parameter 20 % wrong, a 0 kg beam estimate, 0.2 rad and 1 rad/s ahead.
+TrackingOptions experiment() {
+  TrackingOptions o;
+  o.kp = 900.0;
+  o.kd = 60.0;
+  o.lambda = 20.0;
+  o.kD = 10.0;
+  o.gamma = 10.0;
+  o.parameter_error = 0.2;
+  o.beam_mass_estimate = 0.0;
+  o.angle_offset = 0.2;
+  o.speed_offset = 1.0;
+  return o;
+}
+
+TrackingResult run(TrackingController c, const TrackingOptions& base = experiment()) {
   TrackingOptions o = base;
   o.controller = c;
   return simulateTracking(Parameters::defaults(), Task::defaultTask(), o);
@@ -30,7 +46,7 @@ void checkNonHolonomicOffset(const TrackingResult& r, const TrackingSummary& s) 
   CHECK(std::abs(s.finalPositionError - predicted) < 0.1 * predicted);
   // The headings do come back: they are fixed by the wheel angles.
   const TrackingSample& last = r.samples.back();
-  for (int c : {kPhi, kBeta1, kBeta2}) CHECK(std::abs(last.q(c) - last.qRef(c)) < 1e-3);
+  for (int c : {kPhi, kBeta1, kBeta2}) CHECK(std::abs(last.q(c) - last.q_ref(c)) < 1e-3);
 }
 
 }  // namespace
@@ -74,14 +90,33 @@ TEST_CASE("a controller resistance model unlike the plant's breaks the monotonic
   // Control experiment for the test above: the same run with the controller's
   // tanh width 10 times the plant's leaves s^T N f (sign_plant - sign_model)
   // in V_dot, which is positive somewhere as the wheels come to rest.
-  TrackingOptions o;
-  o.controllerResistanceWidth = 10.0 * o.integrator.resistance_width;
+  TrackingOptions o = experiment();
+  o.controller_resistance_width = 10.0 * o.integrator.resistance_width;
   const TrackingResult r = run(TrackingController::kAdaptiveSlotineLi, o);
   const TrackingSummary s = summarizeTracking(r.samples, 10.0);
   const double V0 = r.samples.front().lyapunov;
   INFO("largest increase " << s.largestLyapunovIncrease << " J, V(0) " << V0 << " J");
   CHECK(s.largestLyapunovIncrease > 1e-10 * V0);
   CHECK(s.rmsAngleError < kRmsBound);  // tracking itself barely notices
+}
+
+TEST_CASE("a run needs the chosen controller's gains and names the one missing", "[closed-loop]") {
+  // TrackingOptions carries no experiment: its gains are unset (NaN).
+  const Parameters p = Parameters::defaults();
+  const Task task = Task::defaultTask();
+  TrackingOptions o;
+  o.controller = TrackingController::kComputedTorque;
+  CHECK_THROWS_WITH(simulateTracking(p, task, o), Catch::Contains("kp"));
+  o.kp = 900.0;
+  CHECK_THROWS_WITH(simulateTracking(p, task, o), Catch::Contains("kd"));
+  o.controller = TrackingController::kAdaptiveSlotineLi;
+  o.lambda = 20.0;
+  o.kD = 10.0;
+  CHECK_THROWS_AS(simulateTracking(p, task, o), ParameterError);
+  CHECK_THROWS_WITH(simulateTracking(p, task, o), Catch::Contains("gamma"));
+  o.gamma = 10.0;
+  o.rate = 0.0;
+  CHECK_THROWS_AS(simulateTracking(p, task, o), TrajectoryError);
 }
 
 TEST_CASE("controller states are integrated with the plant", "[closed-loop][integrator]") {

@@ -73,6 +73,24 @@ enum class IntegrationMethod {
   kBdf     ///< BDF with Newton iteration and a dense direct linear solver (SUNLinSol_Dense)
 };
 
+/// "adams" or "bdf": the name of a method on the command line and in config files.
+inline const char* integrationMethodName(IntegrationMethod method) {
+  return method == IntegrationMethod::kBdf ? "bdf" : "adams";
+}
+
+/// Every method's name, in the order of the enum: {"adams", "bdf"}.
+inline std::vector<std::string> integrationMethodNames() {
+  return {integrationMethodName(IntegrationMethod::kAdams), integrationMethodName(IntegrationMethod::kBdf)};
+}
+
+/// The method named by integrationMethodName(); throws IntegratorOptionError otherwise.
+inline IntegrationMethod parseIntegrationMethod(const std::string& name) {
+  for (IntegrationMethod m : {IntegrationMethod::kAdams, IntegrationMethod::kBdf}) {
+    if (name == integrationMethodName(m)) return m;
+  }
+  throw IntegratorOptionError("method", "unknown method '" + name + "' (expected adams or bdf)");
+}
+
 /// Default rolling-resistance regularisation width (rad/s), see
 /// IntegratorOptions::resistance_width.
 constexpr double kDefaultResistanceWidth = 1e-2;

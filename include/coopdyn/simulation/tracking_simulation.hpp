@@ -21,10 +21,12 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coopdyn/control/controllers.hpp"
 #include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/validation.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/control/regressor.hpp"
@@ -49,51 +51,60 @@ inline const char* trackingControllerName(TrackingController c) {
   return "?";
 }
 
-/// The controller of a name of trackingControllerName(); throws Error otherwise.
+/// The three controllers, in the order of the enum.
+constexpr TrackingController kTrackingControllers[] = {
+    TrackingController::kComputedTorque, TrackingController::kSlotineLi, TrackingController::kAdaptiveSlotineLi};
+
+/// Every controller's name, in the order of the enum.
+inline std::vector<std::string> trackingControllerNames() {
+  std::vector<std::string> names;
+  for (TrackingController c : kTrackingControllers) names.emplace_back(trackingControllerName(c));
+  return names;
+}
+
+/// The controller of a name of trackingControllerName(); throws ParameterError otherwise.
 inline TrackingController parseTrackingController(const std::string& name) {
-  for (TrackingController c : {TrackingController::kComputedTorque, TrackingController::kSlotineLi,
-                               TrackingController::kAdaptiveSlotineLi}) {
+  for (TrackingController c : kTrackingControllers) {
     if (name == trackingControllerName(c)) return c;
   }
-  throw Error("controller: unknown controller '" + name +
-              "' (expected computed-torque, slotine-li or adaptive-slotine-li)");
+  throw ParameterError("controller", "unknown controller '" + name +
+                                         "' (expected computed-torque, slotine-li or adaptive-slotine-li)");
 }
 
 /// Everything a closed-loop run needs besides the plant and the task.
-/// Defaults: the documented experiment (every parameter 20 % wrong, the
-/// adaptive controller's beam mass estimate at 0 kg, each wheel 0.2 rad and
-/// 1 rad/s ahead of the reference at t = 0) with gains that meet 1e-3 rad
-/// RMS on the default task.
+/// Nothing here is an experiment: the gains have no default (NaN, which
+/// validate() rejects for the gains the chosen controller uses), the
+/// controller's model is the plant's and the start is on the reference unless
+/// parameter_error, angle_offset and speed_offset say otherwise. (`coopdyn
+/// track` carries the documented experiment as its defaults.)
 struct TrackingOptions {
   TrackingController controller = TrackingController::kAdaptiveSlotineLi;
-  double kp = 900.0;     ///< computed torque K_p (1/s^2), every wheel
-  double kd = 60.0;      ///< computed torque K_d (1/s): critically damped at 30 rad/s
-  double lambda = 20.0;  ///< Slotine-Li Lambda (1/s)
-  double kD = 10.0;      ///< Slotine-Li K_D (N m s/rad)
+  double kp = std::numeric_limits<double>::quiet_NaN();      ///< computed torque K_p (1/s^2), every wheel
+  double kd = std::numeric_limits<double>::quiet_NaN();      ///< computed torque K_d (1/s), every wheel
+  double lambda = std::numeric_limits<double>::quiet_NaN();  ///< Slotine-Li Lambda (1/s), both variants
+  double kD = std::numeric_limits<double>::quiet_NaN();      ///< Slotine-Li K_D (N m s/rad), both variants
   /// Adaptation gain: Gamma = gamma diag(theta_scale_k^2), theta_scale_k =
   /// |theta_k| of the controller's wrong model before the beam-mass override
   /// (1 in theta's unit where that is 0). gamma in 1/(J s).
-  double gamma = 10.0;
+  double gamma = std::numeric_limits<double>::quiet_NaN();
   /// Every dynamic parameter of the controller's model off by this fraction
-  /// (mistunedParameters(): r and l1 stay right).
-  double parameterError = 0.2;
+  /// (mistunedParameters(): r and l1 stay right); 0 = the plant's model.
+  double parameter_error = 0.0;
   /// The adaptive controller's initial beam mass estimate m0 (kg); NaN keeps
-  /// the mistuned m0. Ignored by the fixed-model controllers.
-  double beamMassEstimate = 0.0;
-  double angleOffset = 0.2;  ///< q_N(0) - q_N_ref(0) on every wheel (rad)
-  double speedOffset = 1.0;  ///< q_N_dot(0) - q_N_dot_ref(0) on every wheel (rad/s)
-  double rate = 100.0;       ///< output samples per second (Hz)
+  /// the (mistuned) model's m0. Ignored by the fixed-model controllers.
+  double beam_mass_estimate = std::numeric_limits<double>::quiet_NaN();
+  double angle_offset = 0.0;  ///< q_N(0) - q_N_ref(0) on every wheel (rad)
+  double speed_offset = 0.0;  ///< q_N_dot(0) - q_N_dot_ref(0) on every wheel (rad/s)
+  double rate = 100.0;        ///< output samples per second (Hz)
   /// The controllers' rolling-resistance width (rad/s); NaN, the default,
   /// takes the plant's integrator.resistance_width. Another value breaks the
   /// exact cancellation of the resistance in the adaptive loop (controllers.hpp).
-  double controllerResistanceWidth = std::numeric_limits<double>::quiet_NaN();
+  double controller_resistance_width = std::numeric_limits<double>::quiet_NaN();
   /// CVODE settings. BDF: K_D over the smallest wheel-space inertia (the
-  /// wheel-spin mode, Iz11) makes the loop stiff for Adams (default run at
-  /// 1e-10: about 95 000 Adams steps against 3 500 BDF steps). The
-  /// controllers' rolling-resistance width is the plant's,
-  /// integrator.resistance_width, unless controllerResistanceWidth says
-  /// otherwise, so the adaptive loop's V is exactly non-increasing
-  /// (controllers.hpp).
+  /// wheel-spin mode, Iz11) makes the loop stiff for Adams. The controllers'
+  /// rolling-resistance width is the plant's, integrator.resistance_width,
+  /// unless controller_resistance_width says otherwise, so the adaptive
+  /// loop's V is exactly non-increasing (controllers.hpp).
   IntegratorOptions integrator = [] {
     IntegratorOptions o;
     o.method = IntegrationMethod::kBdf;
@@ -102,45 +113,51 @@ struct TrackingOptions {
     return o;
   }();
 
-  /// Throws Error naming the first option out of range.
+  /// Throws ParameterError naming the first option out of range (only the
+  /// gains of the chosen controller are required), TrajectoryError for the rate.
   void validate() const {
-    const auto positive = [](const char* name, double v) {
-      if (!std::isfinite(v) || !(v > 0.0)) {
-        throw Error(std::string("tracking option ") + name + " = " + std::to_string(v) +
-                    " must be finite and > 0");
+    const auto field = [](const char* name) { return std::string("tracking option ") + name; };
+    const auto positive = [&](const char* name, double v) {
+      if (!isFinitePositive(v)) throw ParameterError(field(name), mustBeFinitePositive(v));
+    };
+    const auto nonNegativeOrNaN = [&](const char* name, double v, const char* nan) {
+      if (!std::isnan(v) && !isFiniteNonNegative(v)) {
+        throw ParameterError(field(name), mustBeFiniteNonNegative(v) + " (or NaN for " + nan + ")");
       }
     };
-    positive("kp", kp);
-    positive("kd", kd);
-    positive("lambda", lambda);
-    positive("kD", kD);
-    positive("gamma", gamma);
-    positive("rate", rate);
-    if (!std::isfinite(parameterError) || parameterError < 0.0 || parameterError >= 1.0) {
-      throw Error("tracking option parameter_error = " + std::to_string(parameterError) +
-                  " must be in [0, 1)");
+    switch (controller) {
+      case TrackingController::kComputedTorque:
+        positive("kp", kp);
+        positive("kd", kd);
+        break;
+      case TrackingController::kAdaptiveSlotineLi:
+        positive("gamma", gamma);
+        [[fallthrough]];
+      case TrackingController::kSlotineLi:
+        positive("lambda", lambda);
+        positive("kD", kD);
+        break;
     }
-    if (!std::isnan(beamMassEstimate) && !(std::isfinite(beamMassEstimate) && beamMassEstimate >= 0.0)) {
-      throw Error("tracking option beam_mass_estimate = " + std::to_string(beamMassEstimate) +
-                  " must be >= 0 (or NaN to keep the mistuned m0)");
+    requireSampleRate(rate);
+    if (!std::isfinite(parameter_error) || parameter_error < 0.0 || parameter_error >= 1.0) {
+      throw ParameterError(field("parameter_error"), "= " + formatDouble(parameter_error) + " must be in [0, 1)");
     }
-    if (!std::isnan(controllerResistanceWidth) &&
-        !(std::isfinite(controllerResistanceWidth) && controllerResistanceWidth >= 0.0)) {
-      throw Error("tracking option controller_width = " + std::to_string(controllerResistanceWidth) +
-                  " must be >= 0 (or NaN for the plant's)");
+    nonNegativeOrNaN("beam_mass_estimate", beam_mass_estimate, "the model's m0");
+    nonNegativeOrNaN("controller_width", controller_resistance_width, "the plant's");
+    for (const auto& [name, v] : {std::pair<const char*, double>{"angle_offset", angle_offset},
+                                  std::pair<const char*, double>{"speed_offset", speed_offset}}) {
+      if (!std::isfinite(v)) throw ParameterError(field(name), "= " + formatDouble(v) + " must be finite");
     }
-    if (!std::isfinite(angleOffset)) throw Error("tracking option angle_offset must be finite");
-    if (!std::isfinite(speedOffset)) throw Error("tracking option speed_offset must be finite");
   }
 };
 
 /// One output sample of a closed-loop run.
 struct TrackingSample {
   double t = 0.0;              ///< time (s)
-  Configuration qRef;          ///< reference q (9)
-  WheelVector qNDotRef;        ///< reference wheel speeds (4, rad/s)
+  Configuration q_ref;         ///< reference q (9)
+  WheelVector qN_dot_ref;      ///< reference wheel speeds (4, rad/s)
   Configuration q;             ///< the run's q (9)
-  WheelVector qNDot;           ///< the run's wheel speeds (4, rad/s)
+  WheelVector qN_dot;          ///< the run's wheel speeds (4, rad/s)
   WheelVector tau;             ///< the controller's torques (4, N m)
   DynamicParameters thetaHat;  ///< the adaptive estimate, or theta of a fixed model (10)
   /// V = s^T M_N s / 2 + theta_err^T Gamma^-1 theta_err / 2 (J) for the
@@ -157,25 +174,25 @@ struct TrackingResult {
 };
 
 /// The controller's model of p under `o` (mistunedParameters), and for the
-/// adaptive controller with m0 = beamMassEstimate.
+/// adaptive controller with m0 = beam_mass_estimate.
 inline Parameters trackingModel(const Parameters& p, const TrackingOptions& o, bool adaptive) {
-  Parameters m = mistunedParameters(p, o.parameterError);
-  if (adaptive && !std::isnan(o.beamMassEstimate)) m.m0 = o.beamMassEstimate;
+  Parameters m = mistunedParameters(p, o.parameter_error);
+  if (adaptive && !std::isnan(o.beam_mass_estimate)) m.m0 = o.beam_mass_estimate;
   return m;
 }
 
 /// Runs the controller of `o` against the simulated formation with
 /// parameters p along `task` from t = 0 to task.duration, sampled at o.rate.
 /// The reference is the task's wheel motion (TrajectoryT::kinematics); the
-/// start is the reference's q with o.angleOffset added to each wheel angle
-/// and its wheel speeds plus o.speedOffset. CVODE restarts at the task's
+/// start is the reference's q with o.angle_offset added to each wheel angle
+/// and its wheel speeds plus o.speed_offset. CVODE restarts at the task's
 /// profile breakpoints (where the reference jerk, so the torque's slope, jumps).
-/// @throws ParameterError, TrajectoryError, Error (options), IntegratorError
+/// @throws ParameterError (parameters, gains, options), TrajectoryError, IntegratorError
 inline TrackingResult simulateTracking(const Parameters& p, const Task& task, const TrackingOptions& o) {
   o.validate();
   p.validate();
   const double width =
-      std::isnan(o.controllerResistanceWidth) ? o.integrator.resistance_width : o.controllerResistanceWidth;
+      std::isnan(o.controller_resistance_width) ? o.integrator.resistance_width : o.controller_resistance_width;
   const Trajectory trajectory(p, task, o.integrator.resistance_width);
   const auto reference = [&trajectory](double t) {
     const FormationState s = trajectory.kinematics(t);
@@ -192,7 +209,7 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
   TrackingResult result;
   result.theta = dynamicParameters(p);
   result.gammaDiagonal.setZero();
-  const DynamicParameters scale = dynamicParameters(mistunedParameters(p, o.parameterError)).cwiseAbs();
+  const DynamicParameters scale = dynamicParameters(mistunedParameters(p, o.parameter_error)).cwiseAbs();
   for (int k = 0; k < kNumDynamicParameters; ++k) {
     result.gammaDiagonal(k) = o.gamma * (scale(k) > 0.0 ? scale(k) * scale(k) : 1.0);
   }
@@ -239,8 +256,8 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
 
   const FormationState start = trajectory.kinematics(0.0);
   Configuration q0 = start.q;
-  for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) q0(c) += o.angleOffset;
-  const WheelVector u0 = start.qN_dot + WheelVector::Constant(o.speedOffset);
+  for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) q0(c) += o.angle_offset;
+  const WheelVector u0 = start.qN_dot + WheelVector::Constant(o.speed_offset);
   const DynamicParameters thetaModel = dynamicParameters(model);
   if (adaptive) {
     sim.reset(0.0, q0, u0, ControllerState(thetaModel));
@@ -258,10 +275,10 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
     const FormationState ref = trajectory.kinematics(t);
     TrackingSample out;
     out.t = t;
-    out.qRef = ref.q;
-    out.qNDotRef = ref.qN_dot;
+    out.q_ref = ref.q;
+    out.qN_dot_ref = ref.qN_dot;
     out.q = s.q;
-    out.qNDot = s.qN_dot;
+    out.qN_dot = s.qN_dot;
     out.tau = s.tau;
     out.thetaHat = adaptive ? DynamicParameters(s.z) : thetaModel;
     WheelReference r;
@@ -302,7 +319,7 @@ inline TrackingSummary summarizeTracking(const std::vector<TrackingSample>& samp
       out.largestLyapunovIncrease =
           std::max(out.largestLyapunovIncrease, s.lyapunov - samples[k - 1].lyapunov);
     if (s.t < from) continue;
-    const WheelVector e = wheelAngles(s.q) - wheelAngles(s.qRef);
+    const WheelVector e = wheelAngles(s.q) - wheelAngles(s.q_ref);
     sum += e.squaredNorm();
     count += kNumWheels;
     out.maxAngleError = std::max(out.maxAngleError, e.cwiseAbs().maxCoeff());
@@ -310,7 +327,7 @@ inline TrackingSummary summarizeTracking(const std::vector<TrackingSample>& samp
   out.rmsAngleError = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
   if (!samples.empty()) {
     const TrackingSample& last = samples.back();
-    out.finalPositionError = std::hypot(last.q(kXM) - last.qRef(kXM), last.q(kYM) - last.qRef(kYM));
+    out.finalPositionError = std::hypot(last.q(kXM) - last.q_ref(kXM), last.q(kYM) - last.q_ref(kYM));
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include "coopdyn/paper/constraint_forces.hpp"
 #include "coopdyn/paper/energy.hpp"
 #include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/validation.hpp"
 #include "coopdyn/task/formation_kinematics.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
@@ -160,12 +161,7 @@ class TrajectoryT {
   /// Number of samples at `rate` (Hz) over [0, duration]: floor(duration rate) + 1,
   /// sample k at t = k / rate. Throws TrajectoryError unless rate is finite and > 0.
   long sampleCount(double rate) const {
-    if (!std::isfinite(rate) || !(rate > 0.0)) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "task: sample rate = " << rate << " must be finite and > 0 Hz";
-      throw TrajectoryError(os.str());
-    }
+    requireSampleRate(rate);
     // The small margin keeps t = duration when duration * rate is an integer up to rounding.
     const double n = std::floor(scalarValue(task_.duration) * rate * (1.0 + 1e-12)) + 1.0;
     if (!(n < 1e9))

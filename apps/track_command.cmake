@@ -1,2 +1,0 @@
-# `coopdyn track` runs controllers against the compiled SUNDIALS integrator.
-target_link_libraries(coopdyn_app PRIVATE coopdyn::integrator)
