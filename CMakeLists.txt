@@ -5,7 +5,8 @@ project(coopdyn VERSION 0.1.0 DESCRIPTION "Closed-form dynamics of two wheeled r
 set(COOPDYN_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(COOPDYN_BUILD_TESTS "Build the Catch2 test suite" ${COOPDYN_TOP_LEVEL})
 option(COOPDYN_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${COOPDYN_TOP_LEVEL})
-option(COOPDYN_BUILD_APPS "Build the coopdyn command line" ${COOPDYN_TOP_LEVEL})
+option(COOPDYN_BUILD_APPS "Build the coopdyn command line (needs the integrator)" ${COOPDYN_TOP_LEVEL})
+option(COOPDYN_BUILD_INTEGRATOR "Build the compiled SUNDIALS CVODE integrator if SUNDIALS is found" ON)
 option(COOPDYN_WERROR "Treat warnings as errors" OFF)
 option(COOPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -46,11 +47,21 @@ target_include_directories(coopdyn INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(coopdyn INTERFACE Eigen3::Eigen)
 target_compile_features(coopdyn INTERFACE cxx_std_17)
 
-# Compiled part: the SUNDIALS CVODE forward-dynamics integrator.
-find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
-add_subdirectory(src)
+# Compiled part: the SUNDIALS CVODE forward-dynamics integrator, built only
+# when SUNDIALS is found; the header-only floor needs Eigen alone. What runs
+# the integrator (the command line, its tests) is off without it.
+set(COOPDYN_HAVE_INTEGRATOR OFF)
+if(COOPDYN_BUILD_INTEGRATOR)
+  find_package(SUNDIALS 6 COMPONENTS cvode)
+  if(SUNDIALS_FOUND)
+    set(COOPDYN_HAVE_INTEGRATOR ON)
+    add_subdirectory(src)
+  else()
+    message(STATUS "coopdyn: SUNDIALS (CVODE) not found: the integrator, the command line and their tests are off")
+  endif()
+endif()
 
-if(COOPDYN_BUILD_APPS)
+if(COOPDYN_BUILD_APPS AND COOPDYN_HAVE_INTEGRATOR)
   add_subdirectory(apps)
 endif()
 
@@ -67,6 +78,10 @@ endif()
 install(DIRECTORY include/coopdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS coopdyn EXPORT coopdynTargets)
 install(EXPORT coopdynTargets NAMESPACE coopdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+if(COOPDYN_HAVE_INTEGRATOR)
+  # Its own export file, loaded only for find_package(coopdyn COMPONENTS integrator).
+  install(EXPORT coopdynIntegratorTargets NAMESPACE coopdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+endif()
 configure_package_config_file(cmake/coopdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/coopdynConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/coopdynConfigVersion.cmake

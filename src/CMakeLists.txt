@@ -7,8 +7,9 @@ target_link_libraries(coopdyn_integrator PUBLIC coopdyn::coopdyn PRIVATE SUNDIAL
 target_compile_features(coopdyn_integrator PUBLIC cxx_std_17)
 
 # For a static library the private SUNDIALS::cvode still appears in the export
-# (as $<LINK_ONLY:...>); coopdynConfig.cmake finds it with find_dependency.
-install(TARGETS coopdyn_integrator EXPORT coopdynTargets
+# (as $<LINK_ONLY:...>); coopdynConfig.cmake finds it with find_dependency when
+# the component integrator is asked for.
+install(TARGETS coopdyn_integrator EXPORT coopdynIntegratorTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,10 +7,12 @@ coopdyn_add_test(test_control SOURCES
 coopdyn_add_test(test_control_allocation SOURCES
   test_control_allocation.cpp)
 
-# Closed loop against the CVODE simulation (the compiled part).
-coopdyn_add_test(test_closed_loop SOURCES
-  test_closed_loop.cpp
-  LIBRARIES coopdyn::integrator)
+# Closed loop against the CVODE simulation (the compiled part, when built).
+if(TARGET coopdyn::integrator)
+  coopdyn_add_test(test_closed_loop SOURCES
+    test_closed_loop.cpp
+    LIBRARIES coopdyn::integrator)
+endif()
 
 # `coopdyn track` end to end: the default run (adaptive Slotine-Li) at a low
 # output rate, and the header of its CSV.

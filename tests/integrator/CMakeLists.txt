@@ -1,3 +1,8 @@
+# The compiled integrator's tests (configured only when SUNDIALS was found).
+if(NOT TARGET coopdyn::integrator)
+  return()
+endif()
+
 coopdyn_add_test(test_integrator SOURCES
   test_integrator.cpp
   test_round_trip.cpp

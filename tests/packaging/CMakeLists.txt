@@ -12,8 +12,9 @@ add_executable(readme_quickstart ${CMAKE_CURRENT_BINARY_DIR}/readme_quickstart.c
 target_link_libraries(readme_quickstart PRIVATE coopdyn::coopdyn)
 add_test(NAME "readme: quickstart compiles and runs" COMMAND readme_quickstart)
 
-# 2. Install into a temporary prefix and build an outside project with
-#    find_package(coopdyn) against it.
+# 2. Install into a temporary prefix and build an outside project against it:
+#    header-only with find_package(coopdyn) and SUNDIALS unfindable, and with
+#    find_package(coopdyn COMPONENTS integrator).
 get_directory_property(consumer_options COMPILE_OPTIONS)
 add_test(NAME "packaging: install and build an outside project with find_package(coopdyn)"
          COMMAND ${CMAKE_COMMAND}
@@ -22,6 +23,7 @@ add_test(NAME "packaging: install and build an outside project with find_package
                  -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -DSANITIZE=${COOPDYN_SANITIZE}
+                 -DWITH_INTEGRATOR=${COOPDYN_HAVE_INTEGRATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties("packaging: install and build an outside project with find_package(coopdyn)"
                      PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -1,5 +1,7 @@
 # Installs the build tree BUILD_DIR into WORK_DIR/prefix, then configures,
-# builds and runs the project CONSUMER_SOURCE against it.
+# builds and runs the project CONSUMER_SOURCE against it twice: header-only
+# (find_package(coopdyn), with SUNDIALS made unfindable) and, when the build
+# has the integrator (WITH_INTEGRATOR), with find_package(coopdyn COMPONENTS integrator).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -13,7 +15,13 @@ set(flags "")
 if(SANITIZE)
   set(flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
 endif()
-run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${flags})
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run(${WORK_DIR}/build/consumer)
+function(consume name)
+  run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/${name} -G ${GENERATOR}
+      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${flags} ${ARGN})
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/${name})
+  run(${WORK_DIR}/${name}/consumer)
+endfunction()
+consume(header_only -DCONSUMER_WITH_INTEGRATOR=OFF -DCMAKE_DISABLE_FIND_PACKAGE_SUNDIALS=ON)
+if(WITH_INTEGRATOR)
+  consume(integrator -DCONSUMER_WITH_INTEGRATOR=ON)
+endif()
