@@ -22,7 +22,7 @@ template <typename Scalar>
 struct ForcesT {
   Eigen::Matrix<Scalar, 2, 1> F1;  ///< force of robot 1 on the beam at A_1 (N, world frame)
   Eigen::Matrix<Scalar, 2, 1> F2;  ///< force of robot 2 on the beam at A_2 (N, world frame)
-  Scalar internalForce;            ///< s = (F_1 - F_2) . e(phi) / 2 (N, tension positive)
+  Scalar internal_force;           ///< s = (F_1 - F_2) . e(phi) / 2 (N, tension positive)
   WheelVectorT<Scalar> Fx;         ///< ground force on each wheel along its robot's heading e(beta_j) (N)
   Eigen::Matrix<Scalar, 2, 1> Fy;  ///< lateral ground force on robot j along n(beta_j) (N)
   WheelVectorT<Scalar> mu;         ///< friction demand |(Fx_ij, Fy_ij)| / N_ij of each wheel
@@ -106,7 +106,7 @@ ForcesT<Scalar> forces(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Der
   const Scalar cp = cos(q(kPhi)), sp = sin(q(kPhi));
   out.F1 << F1e * cp - F1n * sp, F1e * sp + F1n * cp;
   out.F2 << F2e * cp - F2n * sp, F2e * sp + F2n * cp;
-  out.internalForce = s;
+  out.internal_force = s;
   out.mu = pinned::frictionDemand(p, out.Fx, out.Fy);
   return out;
 }

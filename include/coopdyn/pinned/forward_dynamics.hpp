@@ -19,7 +19,7 @@ namespace pinned {
 template <typename Scalar>
 struct ForwardSolutionT {
   WheelVectorT<Scalar> qN_ddot;  ///< wheel accelerations (4, rad/s^2)
-  Scalar internalForce;          ///< s (N, tension positive); 0 on the perpendicular set
+  Scalar internal_force;         ///< s (N, tension positive); 0 on the perpendicular set
   bool perpendicular;            ///< the state is on the perpendicular set
 };
 using ForwardSolution = ForwardSolutionT<double>;
@@ -65,7 +65,7 @@ ForwardSolutionT<Scalar> forwardDynamicsSolution(const ParametersT<Scalar>& p,
   const Scalar u2 = (K00 * rhs(2) - K02 * rhs(0)) * inverseDet;
   ForwardSolutionT<Scalar> out;
   out.perpendicular = t.perpendicular();
-  out.internalForce = Scalar(0);
+  out.internal_force = Scalar(0);
   if (out.perpendicular) {
     nu_dot(0) = u0;
     nu_dot(2) = u2;
@@ -74,9 +74,9 @@ ForwardSolutionT<Scalar> forwardDynamicsSolution(const ParametersT<Scalar>& p,
     const Scalar y0 = (K22 * g0 - K02 * g2) * inverseDet;
     const Scalar y2 = (K00 * g2 - K02 * g0) * inverseDet;
     const Scalar b = pinned::feasibilityBias(p, t, nu) - stabilization * (nu(0) * t.c1 - nu(2) * t.c2);
-    out.internalForce = (g0 * u0 + g2 * u2 - b) / (g0 * y0 + g2 * y2);
-    nu_dot(0) = u0 - out.internalForce * y0;
-    nu_dot(2) = u2 - out.internalForce * y2;
+    out.internal_force = (g0 * u0 + g2 * u2 - b) / (g0 * y0 + g2 * y2);
+    nu_dot(0) = u0 - out.internal_force * y0;
+    nu_dot(2) = u2 - out.internal_force * y2;
   }
   out.qN_ddot = wheelSpeeds(p, nu_dot);
   return out;

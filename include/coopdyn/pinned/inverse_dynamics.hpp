@@ -33,7 +33,7 @@ enum class AllocationRule {
 template <typename Scalar>
 struct AllocationT {
   AllocationRule rule = AllocationRule::kZeroInternalForce;
-  Scalar internalForce = Scalar(0);  ///< s (N, tension positive), used by kInternalForce
+  Scalar internal_force = Scalar(0);  ///< s (N, tension positive), used by kInternalForce
 
   static AllocationT zeroInternalForce() { return AllocationT{}; }
   static AllocationT prescribedInternalForce(const Scalar& s) {
@@ -51,29 +51,29 @@ WheelVectorT<Scalar> internalForceTorque(const ParametersT<Scalar>& p, const Bea
 }
 
 /// The torques at zero internal force, and the internal-force direction:
-/// the whole family of one motion, tau(s) = zeroInternal + s * perNewton.
+/// the whole family of one motion, tau(s) = zero_internal + s * per_newton.
 template <typename Scalar>
 struct TorqueFamilyT {
-  WheelVectorT<Scalar> zeroInternal;  ///< tau(0) (N m), resistance included
-  WheelVectorT<Scalar> perNewton;     ///< w (N m per N), pinned::internalForceTorque()
-  bool perpendicular;                 ///< on the perpendicular set (w = 0 to rounding)
+  WheelVectorT<Scalar> zero_internal;  ///< tau(0) (N m), resistance included
+  WheelVectorT<Scalar> per_newton;     ///< w (N m per N), pinned::internalForceTorque()
+  bool perpendicular;                  ///< on the perpendicular set (w = 0 to rounding)
 
   /// The internal force (N) that the rule picks.
   Scalar internalForce(const AllocationT<Scalar>& allocation) const {
     switch (allocation.rule) {
       case AllocationRule::kInternalForce:
-        return allocation.internalForce;
+        return allocation.internal_force;
       case AllocationRule::kMinimumTorque:
         // argmin_s |tau(0) + s w|^2; on the perpendicular set every s gives
         // the same torques and s = 0 is the least internal force.
-        return perpendicular ? Scalar(0) : Scalar(-zeroInternal.dot(perNewton) / perNewton.squaredNorm());
+        return perpendicular ? Scalar(0) : Scalar(-zero_internal.dot(per_newton) / per_newton.squaredNorm());
       case AllocationRule::kZeroInternalForce:
       default:
         return Scalar(0);
     }
   }
   /// tau(s) (N m).
-  WheelVectorT<Scalar> torques(const Scalar& s) const { return zeroInternal + s * perNewton; }
+  WheelVectorT<Scalar> torques(const Scalar& s) const { return zero_internal + s * per_newton; }
 };
 
 /// The torque family of a feasible motion (q, q_N_dot, q_N_ddot):
