@@ -44,6 +44,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/controllers.hpp AND
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_CONTROL)
 endif()
 
+# The pinned beam beside the paper's model and generic formulations.
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/pinned/pinned.hpp)
+  target_sources(coopdyn_bench PRIVATE bench_pinned.cpp)
+  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_PINNED)
+endif()
+
 # CI builds the benchmarks and runs each once, briefly, so they cannot rot
 # (libbenchmark 1.7 takes --benchmark_min_time in seconds, without a unit).
 if(COOPDYN_BUILD_TESTS)

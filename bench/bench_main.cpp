@@ -232,6 +232,10 @@ int main(int argc, char** argv) {
   ok = coopdyn_bench::checkControl() && ok;
   coopdyn_bench::registerControl();
 #endif
+#ifdef COOPDYN_BENCH_HAVE_PINNED
+  ok = coopdyn_bench::checkPinned() && ok;
+  coopdyn_bench::registerPinned();
+#endif
   if (!ok) {
     std::fprintf(stderr, "coopdyn_bench: a variant disagrees with the closed form; nothing is timed.\n");
     return 1;

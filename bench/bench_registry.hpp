@@ -89,5 +89,9 @@ bool checkTask();
 void registerControl();  // bench_control.cpp
 bool checkControl();
 #endif
+#ifdef COOPDYN_BENCH_HAVE_PINNED
+void registerPinned();  // bench_pinned.cpp
+bool checkPinned();
+#endif
 
 }  // namespace coopdyn_bench

@@ -185,6 +185,27 @@ def main(argv):
             out.append(f"  (A, B by central differences agree with the automatic derivatives to {fd} relative;"
                        " the reference of a row is its first variant)")
 
+    # The pinned beam (bench_pinned.cpp): each variant against the pinned
+    # closed form; issue 9's targets are pinned : paper <= 2, generic : pinned >= 10.
+    pinned_rows = []
+    for ev in ("pinned_inverse_dynamics", "pinned_forward_dynamics", "pinned_forces"):
+        closed = med.get(f"{ev}/closed_form")
+        if closed is None:
+            continue
+        for v in ["closed_form"] + [v for v in variants_of(med, ev) if v != "closed_form"]:
+            t = med[f"{ev}/{v}"]
+            paper = v.startswith("paper")
+            pinned_rows.append([ev.replace("pinned_", "").replace("_", " "), v.replace("_", " "), fmt_time(t),
+                                "-" if v == "closed_form" else
+                                (f"pinned : paper {closed / t:.2f}x (target <= 2)" if paper else
+                                 f"{v.split('_')[0]} : pinned {t / closed:.1f}x"
+                                 + (" (target >= 10)" if v.startswith("generic") else ""))])
+            shown.add(f"{ev}/{v}")
+    if pinned_rows:
+        out.append("")
+        out.append("pinned beam (bench_pinned.cpp; feasible states of the pinned beam):")
+        out.extend(table(["evaluation", "variant", "median", "ratio"], pinned_rows, markdown))
+
     # What bounds the closed forms.
     out.append("")
     sc1, sc2, ft = med.get("sincos/1_pair"), med.get("sincos/2_pairs"), med.get("FormationTerms/closed_form")
