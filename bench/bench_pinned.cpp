@@ -14,7 +14,7 @@
 
 #include "bench_registry.hpp"
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 
 namespace coopdyn_bench {
 namespace {

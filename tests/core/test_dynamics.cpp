@@ -7,12 +7,12 @@
 #include "coopdyn/core/generalized_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "support/autodiff.hpp"
+#include "support/lagrange.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::Grad9AD;
-using coopdyn_test::NestedAD;
 using coopdyn_test::RandomModel;
 using coopdyn_test::relativeError;
 using coopdyn_test::TimeAD;
@@ -73,25 +73,7 @@ TEST_CASE("M q_ddot + C q_dot = d/dt(dE/dq_dot) - dE/dq (Lagrange, eq. 3.1, nest
     const Configuration qd = randomVelocity(rnd);
     const Configuration qdd = randomVelocity(rnd);
 
-    // d/dt (dE/dq_dot): inner derivative in time along (q + t qd, qd + t qdd),
-    // outer derivative with respect to q_dot.
-    const Eigen::Matrix<TimeAD, 9, 1> q_t = coopdyn_test::alongTime<9>(q, qd);
-    const Eigen::Matrix<TimeAD, 9, 1> qd_t = coopdyn_test::alongTime<9>(qd, qdd);
-    Eigen::Matrix<NestedAD, 9, 1> q_n, qd_n;
-    for (int i = 0; i < 9; ++i) {
-      q_n(i) = NestedAD(q_t(i), Eigen::Matrix<TimeAD, 9, 1>::Zero());
-      Eigen::Matrix<TimeAD, 9, 1> seed = Eigen::Matrix<TimeAD, 9, 1>::Zero();
-      seed(i) = TimeAD(1.0, Eigen::Matrix<double, 1, 1>::Zero());
-      qd_n(i) = NestedAD(qd_t(i), seed);
-    }
-    const NestedAD E = kineticEnergy(p.cast<NestedAD>(), q_n, qd_n);
-    Configuration ddt_momentum;
-    for (int i = 0; i < 9; ++i) ddt_momentum(i) = E.derivatives()(i).derivatives()(0);
-
-    // dE/dq.
-    const Grad9AD Eq =
-        kineticEnergy(p.cast<Grad9AD>(), coopdyn_test::independent9(q), coopdyn_test::constant9(qd));
-    const Configuration lagrange = ddt_momentum - Eq.derivatives();
+    const Configuration lagrange = coopdyn_test::lagrangeEquations(p, q, qd, qdd);
 
     const Configuration closed = massMatrix(p, q) * qdd + coriolisMatrix(p, q, qd) * qd;
     worst = std::max(worst, relativeError(closed, lagrange));

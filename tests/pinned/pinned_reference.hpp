@@ -14,6 +14,7 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "support/autodiff.hpp"
+#include "support/lagrange.hpp"
 #include "support/random_model.hpp"
 
 namespace coopdyn_pinned_test {
@@ -186,28 +187,6 @@ inline Motion perpendicularMotion(coopdyn_test::RandomModel& rnd) {
   return m;
 }
 
-/// d/dt (dE/dq_dot) - dE/dq of eq. 3.8 along (q, q_dot, q_ddot), nested autodiff.
-inline Configuration lagrangeLhs(const Parameters& p, const Configuration& q, const Configuration& qd,
-                                 const Configuration& qdd) {
-  using coopdyn_test::Grad9AD;
-  using coopdyn_test::NestedAD;
-  const Eigen::Matrix<TimeAD, 9, 1> q_t = coopdyn_test::alongTime<9>(q, qd);
-  const Eigen::Matrix<TimeAD, 9, 1> qd_t = coopdyn_test::alongTime<9>(qd, qdd);
-  Eigen::Matrix<NestedAD, 9, 1> q_n, qd_n;
-  for (int i = 0; i < 9; ++i) {
-    q_n(i) = NestedAD(q_t(i), Eigen::Matrix<TimeAD, 9, 1>::Zero());
-    Eigen::Matrix<TimeAD, 9, 1> seed = Eigen::Matrix<TimeAD, 9, 1>::Zero();
-    seed(i) = TimeAD(1.0, Eigen::Matrix<double, 1, 1>::Zero());
-    qd_n(i) = NestedAD(qd_t(i), seed);
-  }
-  const NestedAD E = coopdyn::kineticEnergy(p.cast<NestedAD>(), q_n, qd_n);
-  Configuration ddt;
-  for (int i = 0; i < 9; ++i) ddt(i) = E.derivatives()(i).derivatives()(0);
-  const Grad9AD Eq =
-      coopdyn::kineticEnergy(p.cast<Grad9AD>(), coopdyn_test::independent9(q), coopdyn_test::constant9(qd));
-  return ddt - Eq.derivatives();
-}
-
 /// The Lagrange equations projected on the feasible velocities N = D_p Z:
 /// N^T (L - Q(tau)) = 0 with Q(tau) = tau - resistance on the wheel rows, so
 /// A tau = b with A = Z^T (D_p's wheel rows are the identity), b = N^T L + Z^T R.
@@ -220,7 +199,7 @@ struct ProjectedLagrange {
 inline ProjectedLagrange projectedLagrange(const Motion& m, double zero = 0.0) {
   const Mat94 D = pinnedVelocityMatrix(m.p, m.q);
   const Eigen::MatrixXd Z = feasibleBasis(m.p, m.q, zero);
-  const Configuration L = lagrangeLhs(m.p, m.q, D * m.u, pinnedAcceleration(m.p, m.q, m.u, m.a));
+  const Configuration L = coopdyn_test::lagrangeEquations(m.p, m.q, D * m.u, pinnedAcceleration(m.p, m.q, m.u, m.a));
   const WheelVector R = coopdyn::rollingResistanceTorque(m.p, m.u);
   ProjectedLagrange out;
   out.A = Z.transpose();

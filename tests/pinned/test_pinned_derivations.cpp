@@ -8,7 +8,7 @@
 #include <Eigen/SVD>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
@@ -49,11 +49,11 @@ TEMPLATE_TEST_CASE("the torque family satisfies the Lagrange equations of eq. 3.
       worst = std::max(worst, (L.A * tau - L.b).norm() / scale);
     }
     // The Lagrange solution set {tau : A tau = b} is one line whose direction
-    // is perNewton: A has a one-dimensional kernel, parallel to it.
+    // is per_newton: A has a one-dimensional kernel, parallel to it.
     Eigen::FullPivLU<Eigen::MatrixXd> lu(L.A);
     REQUIRE(lu.rank() == 3);
     const Eigen::Vector4d kernel = lu.kernel().col(0).normalized();
-    const Eigen::Vector4d w = f.perNewton.template cast<double>().normalized();
+    const Eigen::Vector4d w = f.per_newton.template cast<double>().normalized();
     worstDirection = std::max(worstDirection, (w - w.dot(kernel) * kernel).norm());
   }
   INFO("largest relative residual " << worst << ", largest sine of the angle to the kernel " << worstDirection);
@@ -84,7 +84,7 @@ TEST_CASE("on the perpendicular set the Lagrange torques are unique and equal th
     const Eigen::Vector4d tauL = L.A.fullPivLu().solve(L.b);
     const pinned::TorqueFamilyT<double> f = familyIn<double>(m);
     REQUIRE(f.perpendicular);
-    worst = std::max(worst, rel(f.zeroInternal, tauL));
+    worst = std::max(worst, rel(f.zero_internal, tauL));
   }
   INFO("largest relative error " << worst);
   CHECK(worst < 1e-12);
@@ -101,8 +101,8 @@ TEMPLATE_TEST_CASE("Newton-Euler of the bodies in world coordinates gives the li
     const NewtonEuler ne = newtonEuler(m, s), ne0 = newtonEuler(m, 0.0);
     const pinned::TorqueFamilyT<S> f = familyIn<S>(m);
     worstTau = std::max(worstTau, rel(f.torques(S(s)), ne.tau));
-    worstTau = std::max(worstTau, rel(f.zeroInternal, ne0.tau));
-    worstPer = std::max(worstPer, rel(f.perNewton, newtonEuler(m, 0.0, true).tau));
+    worstTau = std::max(worstTau, rel(f.zero_internal, ne0.tau));
+    worstPer = std::max(worstPer, rel(f.per_newton, newtonEuler(m, 0.0, true).tau));
     const pinned::ForcesT<S> F =
         pinned::forces(m.p.cast<S>(), m.q.cast<S>().eval(), m.u.cast<S>().eval(), m.a.cast<S>().eval(), S(s));
     Eigen::Matrix<double, 10, 1> lib, ref;
@@ -111,7 +111,7 @@ TEMPLATE_TEST_CASE("Newton-Euler of the bodies in world coordinates gives the li
     ref << ne.F1, ne.F2, ne.Fx, ne.Fy;
     worstForces = std::max(worstForces, rel(lib, ref));
   }
-  INFO("torques " << worstTau << ", perNewton " << worstPer << ", forces " << worstForces);
+  INFO("torques " << worstTau << ", per_newton " << worstPer << ", forces " << worstForces);
   CHECK(worstTau < familyTolerance<S>());
   CHECK(worstPer < familyTolerance<S>());
   CHECK(worstForces < familyTolerance<S>());

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 
@@ -37,7 +37,7 @@ TEST_CASE("zero internal force: F_1 . e(phi) = F_2 . e(phi); a prescribed s is (
     const double s = rnd.uniform(-500.0, 500.0);
     const pinned::ForcesT<double> Fs = forcesAt(m, s);
     worstPrescribed = std::max(worstPrescribed, std::abs((Fs.F1 - Fs.F2).dot(ep) / 2 - s) / (scale + std::abs(s)));
-    REQUIRE(Fs.internalForce == s);
+    REQUIRE(Fs.internal_force == s);
     // The sum F_1 + F_2 (the beam's momentum rate) does not depend on s.
     REQUIRE((Fs.F1 + Fs.F2 - F0.F1 - F0.F2).norm() <= 1e-12 * (scale + std::abs(s)));
     // tau_ij = Iz11 alpha_ij_ddot + r Fx_ij + N_ij f_ij sign(alpha_ij_dot) are inverseDynamics' torques.
@@ -73,7 +73,7 @@ TEST_CASE("minimum-torque allocation minimises |tau| over a scan and against per
     REQUIRE(best <= f.torques(sMin + d).norm() * (1.0 + 1e-15));
     REQUIRE(best <= f.torques(sMin - d).norm() * (1.0 + 1e-15));
     // Negative control: zero internal force is not the minimum in general.
-    if (f.zeroInternal.norm() > best * (1 + 1e-6)) ++checked;
+    if (f.zero_internal.norm() > best * (1 + 1e-6)) ++checked;
   }
   CHECK(checked > coopdyn_test::kSamples / 2);
 }
@@ -86,7 +86,7 @@ TEST_CASE("on the perpendicular set the internal force needs no torque; the late
     const Motion m = perpendicularMotion(rnd);
     const pinned::TorqueFamilyT<double> f = pinned::torqueFamily(m.p, m.q, m.u, m.a);
     REQUIRE(f.perpendicular);
-    worstPer = std::max(worstPer, f.perNewton.norm() / m.p.r);
+    worstPer = std::max(worstPer, f.per_newton.norm() / m.p.r);
     const double s = rnd.uniform(10.0, 1000.0);
     const WheelVector t0 = pinned::inverseDynamics(m.p, m.q, m.u, m.a);
     for (const pinned::Allocation& alloc :
@@ -102,7 +102,7 @@ TEST_CASE("on the perpendicular set the internal force needs no torque; the late
     worstFx = std::max(worstFx, (Fs.Fx - F0.Fx).norm() / (s + F0.Fx.norm()));
     REQUIRE(rel(torquesFromForces(m, Fs), t0) < 1e-12);
   }
-  INFO("|perNewton| / r " << worstPer << ", torques vs s " << worstTau << ", |dFy| - s " << worstLateral
+  INFO("|per_newton| / r " << worstPer << ", torques vs s " << worstTau << ", |dFy| - s " << worstLateral
                           << ", dFx " << worstFx);
   CHECK(worstPer < 1e-15);
   CHECK(worstTau < 1e-12);

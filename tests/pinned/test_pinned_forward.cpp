@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 
@@ -20,15 +20,15 @@ namespace {
 // |w| = (r/2) |cos gamma| of torque, so the torques carry s only to
 // eps |tau| / |w|: the internal force is compared in torque, |ds| |w| / |tau|.
 struct RoundTrip {
-  double acceleration = 0.0, internalForce = 0.0, internalForceNewtons = 0.0;
+  double acceleration = 0.0, sTorque = 0.0, sNewtons = 0.0;
   void add(const Motion& m, double s, bool expectS) {
     const WheelVector tau = pinned::inverseDynamics(m.p, m.q, m.u, m.a, pinned::Allocation::prescribedInternalForce(s));
     const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(m.p, m.q, m.u, tau);
     acceleration = std::max(acceleration, rel(f.qN_ddot, m.a));
     if (!expectS) return;
     const double w = pinned::internalForceTorque(m.p, pinned::BeamFrameTermsT<double>(m.q)).norm();
-    internalForce = std::max(internalForce, std::abs(f.internalForce - s) * w / tau.norm());
-    internalForceNewtons = std::max(internalForceNewtons, std::abs(f.internalForce - s) / (std::abs(s) + 1.0));
+    sTorque = std::max(sTorque, std::abs(f.internal_force - s) * w / tau.norm());
+    sNewtons = std::max(sNewtons, std::abs(f.internal_force - s) / (std::abs(s) + 1.0));
   }
 };
 
@@ -50,7 +50,7 @@ TEMPLATE_TEST_CASE("forward(inverse(x)) = x at random feasible states, and the i
     const pinned::ForwardSolutionT<S> f = pinned::forwardDynamicsSolution(p, q, u, tau);
     REQUIRE(!f.perpendicular);
     worstA = std::max(worstA, rel(f.qN_ddot, a));
-    worstS = std::max(worstS, std::abs(double(f.internalForce) - s) / (std::abs(s) + 1.0));
+    worstS = std::max(worstS, std::abs(double(f.internal_force) - s) / (std::abs(s) + 1.0));
   }
   INFO("accelerations " << worstA << ", internal force " << worstS);
   const double tol = std::is_same<S, double>::value ? 1e-9 : 1e-2;
@@ -68,7 +68,7 @@ TEST_CASE("forward(inverse(x)) = x on the perpendicular set and near it (|cos ga
     const pinned::ForwardSolution f =
         pinned::forwardDynamicsSolution(m.p, m.q, m.u, pinned::inverseDynamics(m.p, m.q, m.u, m.a));
     REQUIRE(f.perpendicular);
-    REQUIRE(f.internalForce == 0.0);
+    REQUIRE(f.internal_force == 0.0);
 
     Motion n = m;
     const double d1 = std::pow(10.0, rnd.uniform(-6.0, -3.0)) * (rnd.uniform(0, 1) < 0.5 ? 1 : -1);
@@ -83,11 +83,11 @@ TEST_CASE("forward(inverse(x)) = x on the perpendicular set and near it (|cos ga
     near.add(n, rnd.uniform(-200.0, 200.0), true);
   }
   INFO("on the set: accelerations " << on.acceleration << "; near it: accelerations " << near.acceleration
-                                    << ", internal force in torque " << near.internalForce << " (in newtons "
-                                    << near.internalForceNewtons << " of |s| + 1)");
+                                    << ", internal force in torque " << near.sTorque << " (in newtons "
+                                    << near.sNewtons << " of |s| + 1)");
   CHECK(on.acceleration < 1e-9);
   CHECK(near.acceleration < 1e-9);
-  CHECK(near.internalForce < 1e-13);
+  CHECK(near.sTorque < 1e-13);
 }
 
 TEST_CASE("stabilisation: d/dt (g . nu) = -k g . nu under forward dynamics (autodiff in time)",

@@ -6,7 +6,7 @@
 #include <Eigen/SVD>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "support/random_model.hpp"
 
 using namespace coopdyn;
@@ -34,10 +34,10 @@ double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, c
         pinned::AllocationT<S>::minimumTorque()})
     sum += pinned::inverseDynamics(p, q, u, a, alloc).sum();
   const pinned::ForcesT<S> F = pinned::forces(p, q, u, a, S(2));
-  sum += F.F1.sum() + F.F2.sum() + F.Fx.sum() + F.Fy.sum() + F.mu.sum() + F.internalForce;
+  sum += F.F1.sum() + F.F2.sum() + F.Fx.sum() + F.Fy.sum() + F.mu.sum() + F.internal_force;
   sum += pinned::frictionDemand(p, F.Fx, F.Fy).sum();
   const pinned::ForwardSolutionT<S> fw = pinned::forwardDynamicsSolution(p, q, u, tau, S(0.01), S(5));
-  sum += fw.qN_ddot.sum() + fw.internalForce + pinned::forwardDynamics(p, q, u, tau).sum();
+  sum += fw.qN_ddot.sum() + fw.internal_force + pinned::forwardDynamics(p, q, u, tau).sum();
   return static_cast<double>(sum);
 }
 

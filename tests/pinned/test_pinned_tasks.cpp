@@ -7,24 +7,16 @@
 #include <cstdio>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/pinned/pinned.hpp"
+#include "coopdyn/pinned.hpp"
 #include "support/autodiff.hpp"
+#include "support/tasks.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::TimeAD;
 
 namespace {
 
-Task abreastTask() {  // as in tests/task/test_task_dynamics.cpp
-  Task task = Task::defaultTask();
-  task.formation = Formation::kAbreast;
-  task.v = VelocityProfile(0.0);
-  task.v.add(3.0, 0.5).hold(5.0).add(3.0, 0.0).hold(2.0).add(3.0, -0.2).add(4.0, 0.0);
-  task.omega = VelocityProfile(0.0);
-  task.omega.hold(2.0).add(3.0, 0.5).add(4.0, -0.3).add(2.0, 0.0).add(2.0, 0.6).add(3.0, 0.0).hold(4.0);
-  task.duration = 20.0;
-  return task;
-}
+using coopdyn_test::abreastTask;
 
 struct Summary {
   double paperPeak = 0, pinnedPeak = 0, minTorquePeak = 0, distance = 0, distanceTime = 0, internalPeak = 0;
@@ -78,7 +70,7 @@ Summary run(const Parameters& p, const Task& task) {
 
     // Distance of the paper's torques from the pinned family {tau(0) + s w}.
     WheelVector d = paper - pinnedTau;
-    const WheelVector& w = family.perNewton;
+    const WheelVector& w = family.per_newton;
     if (!family.perpendicular) d -= w * (d.dot(w) / w.squaredNorm());
     if (d.norm() > out.distance) {
       out.distance = d.norm();

@@ -9,22 +9,14 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "support/random_model.hpp"
+#include "support/tasks.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
 
 namespace {
 
-Task abreastTask() {
-  Task task = Task::defaultTask();
-  task.formation = Formation::kAbreast;
-  task.v = VelocityProfile(0.0);
-  task.v.add(3.0, 0.5).hold(5.0).add(3.0, 0.0).hold(2.0).add(3.0, -0.2).add(4.0, 0.0);
-  task.omega = VelocityProfile(0.0);
-  task.omega.hold(2.0).add(3.0, 0.5).add(4.0, -0.3).add(2.0, 0.0).add(2.0, 0.6).add(3.0, 0.0).hold(4.0);
-  task.duration = 20.0;
-  return task;
-}
+using coopdyn_test::abreastTask;
 
 struct Generic {
   Configuration q_dot, q_ddot, residual;  // residual = M q_ddot + C q_dot - Q(tau)
