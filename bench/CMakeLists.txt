@@ -45,7 +45,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/controllers.hpp AND
 endif()
 
 # The pinned beam beside the paper's model and generic formulations.
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/pinned/pinned.hpp)
+if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/pinned.hpp)
   target_sources(coopdyn_bench PRIVATE bench_pinned.cpp)
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_PINNED)
 endif()

@@ -198,8 +198,8 @@ def main(argv):
             pinned_rows.append([ev.replace("pinned_", "").replace("_", " "), v.replace("_", " "), fmt_time(t),
                                 "-" if v == "closed_form" else
                                 (f"pinned : paper {closed / t:.2f}x (target <= 2)" if paper else
-                                 f"{v.split('_')[0]} : pinned {t / closed:.1f}x"
-                                 + (" (target >= 10)" if v.startswith("generic") else ""))])
+                                 f"generic : pinned {t / closed:.1f}x (target >= 10)" if v.startswith("generic") else
+                                 f"{t / closed:.2f}x the closed form")])
             shown.add(f"{ev}/{v}")
     if pinned_rows:
         out.append("")
