@@ -24,6 +24,9 @@
 #include "coopdyn/paper/energy.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/pinned/energy.hpp"
+#include "coopdyn/pinned/forward_dynamics.hpp"
+#include "coopdyn/pinned/kinematics.hpp"
 
 namespace coopdyn {
 
@@ -136,6 +139,12 @@ void validateOptions(const IntegratorOptions& o) {
   if (!(std::isfinite(o.resistance_width) && o.resistance_width >= 0.0)) {
     fail("resistance_width", o.resistance_width, "must be finite and >= 0");
   }
+  if (o.model != PlantModel::kPaper && o.model != PlantModel::kPinned) {
+    fail("model", static_cast<double>(o.model), "is not kPaper or kPinned");
+  }
+  if (!(std::isfinite(o.constraint_stabilization) && o.constraint_stabilization >= 0.0)) {
+    fail("constraint_stabilization", o.constraint_stabilization, "must be finite and >= 0");
+  }
 }
 
 }  // namespace
@@ -149,6 +158,13 @@ IntegratorError::IntegratorError(const std::string& function, int flag, const st
       flag_(flag),
       flag_name_(flag_name),
       time_(time) {}
+
+InfeasibleStateError::InfeasibleStateError(double residual, double tolerance)
+    : IntegratorOptionError("qN_dot0", "speed residual g . nu = " + formatDouble(residual) + " m/s exceeds " +
+                                           formatDouble(tolerance) +
+                                           " m/s: the wheel speeds are infeasible for the pinned beam "
+                                           "(pinned::feasibleWheelSpeeds gives the nearest feasible ones)"),
+      residual_(residual) {}
 
 struct ForwardSimulator::Impl {
   // The context is declared first, so it is destroyed last, after every
@@ -255,8 +271,14 @@ struct ForwardSimulator::Impl {
     const Configuration q = state.template segment<kNumCoordinates>(kQ);
     const WheelVector w = state.template segment<kNumWheels>(kW);
     const double width = options.resistance_width;
-    dx.template segment<kNumCoordinates>(kQ) = generalizedVelocity(p, q, w);
-    dx.template segment<kNumWheels>(kW) = forwardDynamics(p, q, w, tau, width);
+    if (options.model == PlantModel::kPinned) {
+      dx.template segment<kNumCoordinates>(kQ) = pinned::generalizedVelocity(p, q, w);
+      dx.template segment<kNumWheels>(kW) =
+          pinned::forwardDynamics(p, q, w, tau, width, options.constraint_stabilization);
+    } else {
+      dx.template segment<kNumCoordinates>(kQ) = generalizedVelocity(p, q, w);
+      dx.template segment<kNumWheels>(kW) = forwardDynamics(p, q, w, tau, width);
+    }
     dx(kTorqueWork) = torquePower(w, tau);
     dx(kResistanceWork) = resistancePower(p, w, width);
   }
@@ -352,8 +374,17 @@ struct ForwardSimulator::Impl {
       os << "the torque callable returned [" << s.tau.transpose() << "] at an output sample";
       throw IntegratorError("TorqueFunction", 0, "non-finite torque", t, os.str());
     }
-    s.qN_ddot = forwardDynamics(p, s.q, s.qN_dot, s.tau, options.resistance_width);
-    s.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
+    if (options.model == PlantModel::kPinned) {
+      const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(
+          p, s.q, s.qN_dot, s.tau, options.resistance_width, options.constraint_stabilization);
+      s.qN_ddot = f.qN_ddot;
+      s.internal_force = f.internal_force;
+      s.speed_residual = pinned::speedResidual(p, s.q, s.qN_dot);
+      s.energy = pinned::kineticEnergy(p, s.q, s.qN_dot);
+    } else {
+      s.qN_ddot = forwardDynamics(p, s.q, s.qN_dot, s.tau, options.resistance_width);
+      s.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
+    }
     s.torque_work = x(kTorqueWork);
     s.resistance_work = x(kResistanceWork);
     s.z = x.segment(kStateSize, controller_states);
@@ -427,6 +458,12 @@ void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVect
     throw IntegratorOptionError("initial state", "must be finite");
   }
   Impl& s = *impl_;
+  if (s.options.model == PlantModel::kPinned) {
+    const WheelVector nu = robotVelocities(s.p, qN_dot0);
+    const double residual = pinned::speedResidual(s.p, q0, qN_dot0);
+    const double tolerance = kFeasibilityTolerance * (1.0 + std::abs(nu(0)) + std::abs(nu(2)));
+    if (!(std::abs(residual) <= tolerance)) throw InfeasibleStateError(residual, tolerance);
+  }
   s.started = false;
   s.pending_exception = nullptr;
   s.rhs_failure.clear();

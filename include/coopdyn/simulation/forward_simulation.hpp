@@ -2,10 +2,27 @@
 /// @file forward_simulation.hpp
 /// @brief Forward simulation of the formation: the state
 /// x = (q (9), q_N_dot (4)) integrated with SUNDIALS CVODE under wheel torques
-/// from a callable (an open-loop schedule or a feedback controller).
+/// from a callable (an open-loop schedule or a feedback controller), for
+/// either plant model (PlantModel).
+///
+/// The paper's model (PlantModel::kPaper, the default):
 ///
 ///     q_dot     = D(q) q_N_dot                                  (eq. 2.3)
 ///     q_N_ddot  = M_N^-1 (Q_N(q_N_dot, tau) - C_N q_N_dot)       (eq. 4.4)
+///
+/// The pinned beam (PlantModel::kPinned, coopdyn/pinned.hpp,
+/// ../shared/docs/pinned-beam.md):
+///
+///     q_dot     = pinned::generalizedVelocity(q, q_N_dot)
+///     q_N_ddot  = pinned::forwardDynamicsSolution(q, q_N_dot, tau, width, k).qN_ddot
+///
+/// Its rolling constraints J_p q_dot = 0 hold by construction + Baumgarte:
+/// generalizedVelocity() keeps all six exactly while the one speed residual
+/// g . nu = v_1 cos(beta_1 - phi) - v_2 cos(beta_2 - phi) is zero (otherwise
+/// J_p q_dot = -+ (g . nu / 2) e(phi) at the ends), and the forward dynamics
+/// meets g . nu_dot = b - k g . nu, so an integration error in g . nu decays
+/// as exp(-k t) instead of persisting (k =
+/// IntegratorOptions::constraint_stabilization). There is no projection step.
 ///
 /// Two more states ride along as quadratures of the power, so that the
 /// energy balance E(t) - E(t0) = W_tau + W_res can be checked on any run:
@@ -67,6 +84,22 @@ class IntegratorOptionError : public Error {
   std::string field_;
 };
 
+/// Initial wheel speeds that the pinned beam cannot have (their speed
+/// residual g . nu is not zero): ForwardSimulator::reset() refuses them.
+class InfeasibleStateError : public IntegratorOptionError {
+ public:
+  InfeasibleStateError(double residual, double tolerance);
+  /// The speed residual g . nu (m/s) of the refused state.
+  double residual() const noexcept { return residual_; }
+
+ private:
+  double residual_;
+};
+
+/// Relative tolerance on the pinned beam's initial speed residual, see
+/// ForwardSimulator::reset().
+constexpr double kFeasibilityTolerance = 1e-9;
+
 /// CVODE's linear multistep family.
 enum class IntegrationMethod {
   kAdams,  ///< Adams-Moulton with fixed-point iteration: the default, the system is not stiff
@@ -95,6 +128,39 @@ inline IntegrationMethod parseIntegrationMethod(const std::string& name) {
 /// IntegratorOptions::resistance_width.
 constexpr double kDefaultResistanceWidth = 1e-2;
 
+/// The model of the formation that a ForwardSimulator integrates.
+enum class PlantModel {
+  kPaper,  ///< the paper's model (docs/model.md): eq. 2.3 and eq. 4.4; the default
+  kPinned  ///< the pinned beam, the mechanism as built (coopdyn::pinned, ../shared/docs/pinned-beam.md)
+};
+
+/// "paper" or "pinned": the name of a model on the command line and in config files.
+inline const char* plantModelName(PlantModel model) {
+  return model == PlantModel::kPinned ? "pinned" : "paper";
+}
+
+/// "paper's model" or "pinned-beam model": how a command's output names it.
+inline const char* plantModelDescription(PlantModel model) {
+  return model == PlantModel::kPinned ? "pinned-beam model" : "paper's model";
+}
+
+/// Every model's name, in the order of the enum: {"paper", "pinned"}.
+inline std::vector<std::string> plantModelNames() {
+  return {plantModelName(PlantModel::kPaper), plantModelName(PlantModel::kPinned)};
+}
+
+/// The model named by plantModelName(); throws IntegratorOptionError otherwise.
+inline PlantModel parsePlantModel(const std::string& name) {
+  for (PlantModel m : {PlantModel::kPaper, PlantModel::kPinned}) {
+    if (name == plantModelName(m)) return m;
+  }
+  throw IntegratorOptionError("model", "unknown model '" + name + "' (expected paper or pinned)");
+}
+
+/// Default Baumgarte stabilization (1/s) of the pinned beam's speed
+/// residual, see IntegratorOptions::constraint_stabilization.
+constexpr double kDefaultConstraintStabilization = 1.0;
+
 /// Options of a ForwardSimulator. Defaults suit the default task (20 s, wheel
 /// speeds up to about 5 rad/s).
 ///
@@ -106,6 +172,8 @@ constexpr double kDefaultResistanceWidth = 1e-2;
 /// 1e-10, 1e-7 rad at 1e-11 and 5e-9 rad at 1e-12, for some 4000 steps.
 struct IntegratorOptions {
   IntegrationMethod method = IntegrationMethod::kAdams;
+  /// The plant: the paper's model (the default) or the pinned beam.
+  PlantModel model = PlantModel::kPaper;
   /// CVODE's relative tolerance (> 0), applied to every state component.
   double relative_tolerance = 1e-12;
   /// CVODE's absolute tolerance (> 0), the same for every component (m, rad,
@@ -139,6 +207,27 @@ struct IntegratorOptions {
   /// long stays at rest with a small width. Torques meant to reproduce a
   /// motion (inverse dynamics) must use the same width.
   double resistance_width = kDefaultResistanceWidth;
+  /// The pinned beam only: Baumgarte's k (1/s, finite, >= 0) in
+  /// g . nu_dot = b - k g . nu (pinned::forwardDynamicsSolution), which makes
+  /// an integration error in the speed residual g . nu decay as exp(-k t)
+  /// (0: it persists, and the beam's ends drift apart at that rate).
+  ///
+  /// The default, 1/s, is measured (test_pinned_plant.cpp, the default
+  /// task's pinned torques open loop; max |g . nu| over the run, Adams):
+  ///
+  ///     k (1/s)           0        1        10       100      1000
+  ///     tol 1e-12       1.0e-14  2.6e-14  4.8e-12  6.6e-12  4.0e-12   m/s
+  ///     tol 1e-8        9.3e-11  6.3e-11  1.9e-8   3.6e-8   1.5e-8    m/s
+  ///     steps (1e-12)   1187     1384     1253     3390     28145
+  ///
+  /// The vector field keeps g . nu exactly (k = 0 makes it an invariant), so
+  /// the drift is the integrator's and stays tiny; what k adds is that a
+  /// residual that does arise (a start within the reset() tolerance, a
+  /// feedback controller's torques) decays instead of persisting. k = 1/s
+  /// gave the smallest residual at the loose tolerance and costs no steps;
+  /// k >= 10/s raised the residual there, k >= 100/s costs 3-22 times the
+  /// steps (a time constant 1/k that Adams must resolve).
+  double constraint_stabilization = kDefaultConstraintStabilization;
 };
 
 /// Run statistics of CVODE since the last reset(), summed over the restarts
@@ -188,10 +277,16 @@ struct SimulationSample {
   WheelVector qN_dot;      ///< wheel speeds (4, rad/s)
   WheelVector qN_ddot;     ///< wheel accelerations (4, rad/s^2): forward dynamics under tau
   WheelVector tau;         ///< torques the callable returns at (t, q, q_N_dot) (4, N m)
-  double energy = 0.0;     ///< kinetic energy E (J), eq. 3.8 on the constraints
+  double energy = 0.0;     ///< kinetic energy E (J), eq. 3.8 on the plant's constraints
   double torque_work = 0.0;      ///< W_tau = int tau . q_N_dot dt since reset() (J)
   double resistance_work = 0.0;  ///< W_res = int of the resistance power since reset() (J, <= 0)
   ControllerState z;             ///< the controller's states at t (empty without a ControllerFunction)
+  /// Pinned beam: the internal force s (N, tension positive) of the forward
+  /// dynamics under tau (0 on the perpendicular set); 0 for the paper's model.
+  double internal_force = 0.0;
+  /// Pinned beam: the speed residual g . nu (m/s, pinned::speedResidual),
+  /// the rate at which the state would stretch the beam; 0 for the paper's model.
+  double speed_residual = 0.0;
 };
 
 /// Integrates the formation forward with CVODE. Owns every SUNDIALS object
@@ -228,9 +323,12 @@ class ForwardSimulator {
   ForwardSimulator& operator=(const ForwardSimulator&) = delete;
 
   /// (Re)starts the integration at t0 from (q0, q_N_dot0), zeroes the work
-  /// quadratures and the statistics. q0 may be any configuration; the model's
-  /// velocities follow from q_N_dot through D(q), so there is no constraint
-  /// to satisfy initially.
+  /// quadratures and the statistics. q0 may be any configuration. The paper's
+  /// velocities follow from q_N_dot through D(q), so it has no constraint to
+  /// satisfy initially; the pinned beam needs feasible wheel speeds,
+  /// |g . nu| <= kFeasibilityTolerance (1 + |v_1| + |v_2|) (see
+  /// pinned::feasibleWheelSpeeds()), and refuses others with
+  /// InfeasibleStateError naming the residual.
   void reset(double t0, const Configuration& q0, const WheelVector& qN_dot0);
   /// reset() with the controller's initial states z0 (size controller_states;
   /// the three-argument reset() starts them at zero).
