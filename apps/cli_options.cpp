@@ -76,6 +76,13 @@ CLI::Option* OptionList::addDerived(const std::string& key, std::string& value, 
   });
 }
 
+CLI::Option* OptionList::addOptional(const std::string& key, double& value, const std::string& help) {
+  CLI::Option* option = app_->add_option("--" + key, value, help);
+  return declare(option, [key, &value, option](ConfigWriter& c) {
+    if (option->count() > 0) c.set(key, value);
+  });
+}
+
 CLI::Option* OptionList::addList(const std::string& key, std::vector<double>& values, const std::string& help) {
   return declare(app_->add_option("--" + key, values, help)->delimiter(','),
                  [key, &values](ConfigWriter& c) { c.set(key, values); });

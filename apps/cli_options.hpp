@@ -80,6 +80,9 @@ class OptionList {
   /// (the help text says how), so --help shows none.
   CLI::Option* addDerived(const std::string& key, double& value, const std::string& help);
   CLI::Option* addDerived(const std::string& key, std::string& value, const std::string& help);
+  /// `--key` bound to `value`, which means something only when given (on
+  /// the command line or in a config file): save() writes it only then.
+  CLI::Option* addOptional(const std::string& key, double& value, const std::string& help);
   /// `--key` bound to comma-separated numbers.
   CLI::Option* addList(const std::string& key, std::vector<double>& values, const std::string& help);
 

@@ -2,21 +2,43 @@
 // follows M's path from v(t), omega(t); inverse kinematics gives q, q_N_dot,
 // q_N_ddot; eq. 4.4 the wheel torques; eq. 3.13 the constraint forces. One
 // CSV row per sample at --rate.
+//
+// --model pinned: the same motion (both models' kinematics agree on the
+// tandem and abreast tasks) with the pinned beam's torques
+// (pinned::torqueFamily at the internal force that --allocation or
+// --internal_force picks), the paper model's torques beside them, the pin
+// forces, the internal force, the ground forces and each wheel's friction
+// demand (pinned::forces); with --mu, a task that demands more friction
+// anywhere is refused.
 
 #include <cmath>
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
+#include "coopdyn/pinned.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/task/task.hpp"
 #include "csv_writer.hpp"
 
 namespace coopdyn::cli {
 
 namespace {
+
+/// A task the pinned beam cannot perform with the friction available: the
+/// message names the wheel, the time and the friction demand.
+class ImpossibleTaskError : public coopdyn::Error {
+ public:
+  using coopdyn::Error::Error;
+};
+
+const char* const kZeroInternal = "zero-internal";
+const char* const kMinTorque = "min-torque";
 
 struct InverseOptions {
   ParameterOptions params;
@@ -25,7 +47,16 @@ struct InverseOptions {
   OptionList own;
   std::string out = "inverse.csv";
   double resistance_width = 0.0;  // rad/s; 0 = the model's exact sign
+  std::string model = plantModelName(PlantModel::kPaper);
+  std::string allocation;  // empty: zero-internal, unless --internal_force is given
+  double internal_force = 0.0;  // N, tension positive; used only when given
+  double mu = std::numeric_limits<double>::infinity();  // available friction; checked only when given
+  CLI::Option* allocationOption = nullptr;
+  CLI::Option* internalForceOption = nullptr;
+  CLI::Option* muOption = nullptr;
 };
+
+const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
 
 /// The CSV columns: the 22 of issue 3 in their order, then the extras.
 std::vector<std::string> inverseColumns() {
@@ -42,6 +73,41 @@ std::vector<std::string> inverseColumns() {
   // clang-format on
 }
 
+/// The pinned model's columns: those of the paper's model up to tau_22 (now
+/// the pinned beam's torques), v, omega, then E and P of the pinned beam and
+/// the kinematic extras (no lambda: the paper's constraint forces, whose
+/// lambda_3 is a moment no pin carries), then the pinned model's own.
+std::vector<std::string> pinnedColumns() {
+  std::vector<std::string> c;
+  for (const std::string& name : inverseColumns()) {
+    if (name.rfind("lambda_", 0) != 0) c.push_back(name);
+  }
+  for (const char* w : kWheelNames) c.push_back(std::string("tau_paper_") + w);
+  for (const char* name : {"F1_x", "F1_y", "F2_x", "F2_y", "internal_force"}) c.push_back(name);
+  for (const char* w : kWheelNames) c.push_back(std::string("Fx_") + w);
+  for (const char* name : {"Fy_1", "Fy_2"}) c.push_back(name);
+  for (const char* w : kWheelNames) c.push_back(std::string("mu_") + w);
+  return c;
+}
+
+/// The allocation of the internal force from --allocation and --internal_force.
+pinned::Allocation resolveAllocation(InverseOptions& o) {
+  const bool prescribed = o.internalForceOption->count() > 0;
+  if (prescribed) {
+    if (!std::isfinite(o.internal_force)) {
+      throw ParameterError("internal_force", "= " + formatDouble(o.internal_force) +
+                                                 " must be finite (N, tension positive)");
+    }
+    if (!o.allocation.empty()) {
+      throw ParameterError("internal_force", "prescribes the internal force; it cannot be combined with "
+                                             "--allocation " + o.allocation);
+    }
+    return pinned::Allocation::prescribedInternalForce(o.internal_force);
+  }
+  if (o.allocation.empty()) o.allocation = kZeroInternal;
+  return o.allocation == kMinTorque ? pinned::Allocation::minimumTorque() : pinned::Allocation::zeroInternalForce();
+}
+
 void runInverse(InverseOptions& o) {
   const Parameters p = o.params.resolve();
   const Task task = o.task.resolve();
@@ -49,11 +115,27 @@ void runInverse(InverseOptions& o) {
   if (!isFiniteNonNegative(o.resistance_width)) {
     throw ParameterError("resistance_width", mustBeFiniteNonNegative(o.resistance_width, "(rad/s)"));
   }
+  const PlantModel model = parsePlantModel(o.model);
+  const bool pinnedModel = model == PlantModel::kPinned;
+  if (!pinnedModel) {
+    for (const CLI::Option* option : {o.allocationOption, o.internalForceOption, o.muOption}) {
+      if (option->count() > 0) {
+        throw ParameterError(option->get_name().substr(2), "is an option of the pinned beam: give --model pinned");
+      }
+    }
+  }
+  pinned::Allocation allocation;
+  if (pinnedModel) {
+    allocation = resolveAllocation(o);
+    if (o.muOption->count() > 0 && !isFinitePositive(o.mu)) {
+      throw ParameterError("mu", mustBeFinitePositive(o.mu) + " (the friction coefficient available)");
+    }
+  }
   const Trajectory trajectory(p, task, o.resistance_width);
   const long n = trajectory.sampleCount(rate);
 
   // Both outputs are complete before either appears (temporary files, then rename).
-  CsvWriter csv(o.out, inverseColumns());
+  CsvWriter csv(o.out, pinnedModel ? pinnedColumns() : inverseColumns());
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) / rate;
     const TrajectoryPoint pt = trajectory.evaluate(t);
@@ -62,12 +144,44 @@ void runInverse(InverseOptions& o) {
     for (int i = 0; i < kNumCoordinates; ++i) csv.add(s.q(i));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_dot(i));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_ddot(i));
-    for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));
-    csv.add(s.path.v.value);
-    csv.add(s.path.omega.value);
-    for (int i = 0; i < kNumConstraints; ++i) csv.add(pt.lambda(i));
-    csv.add(pt.energy);
-    csv.add(pt.power);
+    if (!pinnedModel) {
+      for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));
+      csv.add(s.path.v.value);
+      csv.add(s.path.omega.value);
+      for (int i = 0; i < kNumConstraints; ++i) csv.add(pt.lambda(i));
+      csv.add(pt.energy);
+      csv.add(pt.power);
+    } else {
+      const pinned::TorqueFamilyT<double> family = pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, o.resistance_width);
+      const double internal = family.internalForce(allocation);
+      const WheelVector tau = family.torques(internal);
+      const pinned::Forces f = pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, internal);
+      for (int i = 0; i < kNumWheels; ++i) {
+        if (f.mu(i) > o.mu) {
+          throw ImpossibleTaskError("impossible task: wheel " + std::string(kWheelNames[i]) + " needs friction " +
+                                    formatDouble(f.mu(i)) + " at t = " + formatDouble(t) + " s, more than --mu " +
+                                    formatDouble(o.mu));
+        }
+      }
+      for (int i = 0; i < kNumWheels; ++i) csv.add(tau(i));
+      csv.add(s.path.v.value);
+      csv.add(s.path.omega.value);
+      csv.add(pinned::kineticEnergy(p, s.q, s.qN_dot));
+      csv.add(torquePower(s.qN_dot, tau));
+      csv.add(s.path.theta);
+      csv.add(s.robots.steering.delta);
+      for (int i = 0; i < 4; ++i) csv.add(s.robots.nu(i));
+      for (int i = 0; i < 5; ++i) csv.add(pt.rigidBeam(i));
+      for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));
+      for (int i = 0; i < 2; ++i) csv.add(f.F1(i));
+      for (int i = 0; i < 2; ++i) csv.add(f.F2(i));
+      csv.add(f.internal_force);
+      for (int i = 0; i < kNumWheels; ++i) csv.add(f.Fx(i));
+      for (int i = 0; i < 2; ++i) csv.add(f.Fy(i));
+      for (int i = 0; i < kNumWheels; ++i) csv.add(f.mu(i));
+      csv.endRow();
+      continue;
+    }
     csv.add(s.path.theta);
     csv.add(s.robots.steering.delta);
     for (int i = 0; i < 4; ++i) csv.add(s.robots.nu(i));
@@ -84,6 +198,7 @@ void runInverse(InverseOptions& o) {
     config.write(o.config.savePath());
   }
   csv.commit();
+  std::printf("coopdyn inverse: %s, %ld samples -> %s\n", plantModelDescription(model), n, o.out.c_str());
 }
 
 }  // namespace
@@ -102,6 +217,22 @@ void addInverseCommand(CLI::App& app) {
   o->own.add("resistance_width", o->resistance_width,
              "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "
              "Give coopdyn simulate's width (default 0.01) to get torques it reproduces open loop");
+  o->own.add("model", o->model,
+             "paper (the paper's model, eq. 4.4) or pinned (the beam on a pin above each robot's axle "
+             "midpoint, the mechanism as built: its torques, the paper's beside them, pin, internal and "
+             "ground forces, friction demand)")
+      ->check(CLI::IsMember(plantModelNames()));
+  o->allocationOption =
+      o->own.addDerived("allocation", o->allocation,
+                        "pinned: how the torques choose the internal force: zero-internal (F_1 . e(phi) = "
+                        "F_2 . e(phi), the default) or min-torque (least |tau|)");
+  o->allocationOption->check(CLI::IsMember({kZeroInternal, kMinTorque}));
+  o->internalForceOption = o->own.addOptional(
+      "internal_force", o->internal_force,
+      "pinned: a prescribed internal force s (N, tension positive) instead of --allocation");
+  o->muOption = o->own.addOptional("mu", o->mu,
+                                   "pinned: the friction coefficient available; a task that demands more at "
+                                   "any wheel and time is refused (no CSV)");
   sub->callback([o] { runInverse(*o); });
 }
 

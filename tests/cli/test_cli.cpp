@@ -357,3 +357,164 @@ TEST_CASE("coopdyn --help and coopdyn inverse --help succeed", "[cli]") {
   CHECK(b.out.find("--save-config") != std::string::npos);
   CHECK(entries(dir).empty());
 }
+
+// ------------------------------------------------------------ --model pinned
+
+namespace {
+
+// The pinned model's torques, forces and energy recomputed by the library
+// from the CSV's own state columns, at the internal force of its column, and
+// the paper model's torques beside them.
+void checkPinnedFromState(const Csv& csv, const Parameters& p) {
+  double worstTau = 0, worstPaper = 0, worstForce = 0, worstMu = 0, worstE = 0;
+  for (std::size_t k = 0; k < csv.rows.size(); k += 7) {
+    Configuration q;
+    WheelVector qd, qdd, tau, paper;
+    for (int i = 0; i < 9; ++i) q(i) = csv.at(k, kState[i]);
+    for (int i = 0; i < 4; ++i) {
+      qd(i) = csv.at(k, std::string("dalpha_") + kWheels[i]);
+      qdd(i) = csv.at(k, std::string("ddalpha_") + kWheels[i]);
+      tau(i) = csv.at(k, std::string("tau_") + kWheels[i]);
+      paper(i) = csv.at(k, std::string("tau_paper_") + kWheels[i]);
+    }
+    const double s = csv.at(k, "internal_force");
+    const WheelVector ref = pinned::torqueFamily(p, q, qd, qdd).torques(s);
+    worstTau = std::max(worstTau, (tau - ref).cwiseAbs().maxCoeff() / (1e-3 + ref.cwiseAbs().maxCoeff()));
+    const WheelVector pref = inverseDynamics(p, q, qd, qdd);
+    worstPaper = std::max(worstPaper, (paper - pref).cwiseAbs().maxCoeff() / (1e-3 + pref.cwiseAbs().maxCoeff()));
+    const pinned::Forces f = pinned::forces(p, q, qd, qdd, s);
+    const double F[] = {f.F1(0), f.F1(1), f.F2(0), f.F2(1), f.Fx(0), f.Fx(1), f.Fx(2), f.Fx(3), f.Fy(0), f.Fy(1)};
+    const char* names[] = {"F1_x", "F1_y", "F2_x", "F2_y", "Fx_11", "Fx_21", "Fx_12", "Fx_22", "Fy_1", "Fy_2"};
+    for (int i = 0; i < 10; ++i) worstForce = std::max(worstForce, std::abs(csv.at(k, names[i]) - F[i]) / (1e-3 + std::abs(F[i])));
+    for (int i = 0; i < 4; ++i) worstMu = std::max(worstMu, std::abs(csv.at(k, std::string("mu_") + kWheels[i]) - f.mu(i)));
+    const double E = pinned::kineticEnergy(p, q, qd);
+    worstE = std::max(worstE, std::abs(csv.at(k, "E") - E) / (1e-3 + E));
+    REQUIRE(std::abs(csv.at(k, "P") - tau.dot(qd)) <= 1e-12 * (1.0 + std::abs(tau.dot(qd))));
+  }
+  CHECK(worstTau < 1e-12);
+  CHECK(worstPaper < 1e-12);
+  CHECK(worstForce < 1e-11);
+  CHECK(worstMu < 1e-13);
+  CHECK(worstE < 1e-13);
+}
+
+}  // namespace
+
+TEST_CASE("coopdyn inverse --model pinned writes the pinned beam's torques, forces and friction demand",
+          "[cli][pinned]") {
+  const fs::path dir = workDir("pinned");
+  const Run paper = run(dir, "inverse --out paper.csv");
+  REQUIRE(paper.code == 0);
+  CHECK(paper.out == "coopdyn inverse: paper's model, 20001 samples -> paper.csv\n");
+  const Run r = run(dir, "inverse --model pinned --out pinned.csv");
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out == "coopdyn inverse: pinned-beam model, 20001 samples -> pinned.csv\n");
+  const Csv a = readCsv(dir / "paper.csv"), b = readCsv(dir / "pinned.csv");
+  // Every column up to tau_22 keeps its name and place; the motion is the same.
+  const std::size_t tau22 = static_cast<std::size_t>(a.col("tau_22"));
+  CHECK(std::vector<std::string>(b.header.begin(), b.header.begin() + tau22 + 1) ==
+        std::vector<std::string>(a.header.begin(), a.header.begin() + tau22 + 1));
+  REQUIRE(b.rows.size() == a.rows.size());
+  for (std::size_t k = 0; k < a.rows.size(); k += 101) {
+    for (std::size_t c = 0; c < static_cast<std::size_t>(a.col("tau_11")); ++c) REQUIRE(b.rows[k][c] == a.rows[k][c]);
+    for (const char* w : kWheels) REQUIRE(b.at(k, std::string("tau_paper_") + w) == a.at(k, std::string("tau_") + w));
+  }
+  for (const char* name : {"tau_paper_11", "tau_paper_22", "F1_x", "F1_y", "F2_x", "F2_y", "internal_force", "Fx_11",
+                           "Fx_22", "Fy_1", "Fy_2", "mu_11", "mu_22", "E", "P", "v", "omega"}) {
+    CHECK(std::count(b.header.begin(), b.header.end(), name) == 1);
+  }
+  CHECK(std::count(b.header.begin(), b.header.end(), "lambda_3") == 0);  // a moment no pin carries
+  checkPinnedFromState(b, Parameters::defaults());
+  // Zero internal force by default; the two models' torques differ.
+  double gap = 0, internal = 0;
+  for (std::size_t k = 0; k < b.rows.size(); ++k) {
+    internal = std::max(internal, std::abs(b.at(k, "internal_force")));
+    gap = std::max(gap, std::abs(b.at(k, "tau_11") - b.at(k, "tau_paper_11")));
+  }
+  CHECK(internal == 0.0);
+  CHECK(gap > 0.1);
+}
+
+TEST_CASE("coopdyn inverse --model pinned: --allocation min-torque and --internal_force", "[cli][pinned]") {
+  const fs::path dir = workDir("pinned_allocation");
+  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --out zero.csv").code == 0);
+  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --allocation min-torque --out min.csv").code == 0);
+  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --internal_force -2.5 --out s.csv").code == 0);
+  const Csv zero = readCsv(dir / "zero.csv"), min = readCsv(dir / "min.csv"), s = readCsv(dir / "s.csv");
+  const Parameters p = Parameters::defaults();
+  checkPinnedFromState(min, p);
+  checkPinnedFromState(s, p);
+  for (std::size_t k = 0; k < zero.rows.size(); ++k) {
+    REQUIRE(s.at(k, "internal_force") == -2.5);
+    double nz = 0, nm = 0;
+    for (const char* w : kWheels) {
+      nz += std::pow(zero.at(k, std::string("tau_") + w), 2);
+      nm += std::pow(min.at(k, std::string("tau_") + w), 2);
+    }
+    REQUIRE(nm <= nz * (1 + 1e-12) + 1e-30);  // the least torques of the family
+  }
+}
+
+TEST_CASE("coopdyn inverse --model pinned --mu refuses a task that needs more friction", "[cli][pinned]") {
+  const fs::path dir = workDir("pinned_mu");
+  REQUIRE(run(dir, "inverse --model pinned --mu 0.05 --out ok.csv").code == 0);  // the peak demand is 0.045
+  const Run r = run(dir, "inverse --model pinned --mu 0.04 --out no.csv");
+  CHECK(r.code == 1);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.rfind("coopdyn: error: impossible task: wheel ", 0) == 0);
+  CHECK(r.err.find(" at t = ") != std::string::npos);
+  CHECK(r.err.find("more than --mu 0.04") != std::string::npos);
+  CHECK(r.out.empty());
+  CHECK(entries(dir) == std::vector<std::string>{"ok.csv"});
+}
+
+TEST_CASE("coopdyn inverse --model pinned: --save-config names the model and reproduces the CSV", "[cli][pinned]") {
+  for (const std::string& args : {std::string(), std::string("--allocation min-torque"),
+                                  std::string("--internal_force 3 --mu 0.5 --formation abreast")}) {
+    INFO(args);
+    const fs::path dir = workDir("pinned_config");
+    REQUIRE(run(dir, "inverse --model pinned --duration 5 " + args + " --save-config c.toml --out a.csv").code == 0);
+    const std::string config = slurp(dir / "c.toml");
+    CHECK(config.find("model = \"pinned\"\n") != std::string::npos);
+    REQUIRE(run(dir, "inverse --config c.toml --out b.csv").code == 0);
+    CHECK(slurp(dir / "a.csv") == slurp(dir / "b.csv"));
+    REQUIRE(run(dir, "inverse --config c.toml --save-config d.toml --out e.csv").code == 0);
+    CHECK(slurp(dir / "d.toml") == config);
+  }
+  const fs::path dir = workDir("paper_config");
+  REQUIRE(run(dir, "inverse --duration 1 --save-config c.toml --out a.csv").code == 0);
+  CHECK(slurp(dir / "c.toml").find("model = \"paper\"\n") != std::string::npos);
+}
+
+TEST_CASE("coopdyn inverse --model pinned, bad input: one-line error, non-zero exit, no CSV", "[cli][pinned]") {
+  struct Case {
+    const char* name;
+    std::string args;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"NaN internal force", "--model pinned --internal_force nan", "internal_force"},
+      {"infinite internal force", "--model pinned --internal_force inf", "internal_force"},
+      {"internal force with min-torque", "--model pinned --internal_force 2 --allocation min-torque",
+       "--allocation min-torque"},
+      {"zero mu", "--model pinned --mu 0", "parameter mu"},
+      {"negative mu", "--model pinned --mu -0.3", "parameter mu"},
+      {"NaN mu", "--model pinned --mu nan", "parameter mu"},
+      {"infinite mu", "--model pinned --mu inf", "parameter mu"},
+      {"unknown model", "--model rigid", "--model"},
+      {"unknown allocation", "--model pinned --allocation even", "--allocation"},
+      {"a pinned option without --model pinned", "--allocation min-torque", "--model pinned"},
+      {"mu without --model pinned", "--mu 0.5", "--model pinned"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path dir = workDir("pinned_bad");
+    const Run r = run(dir, "inverse " + c.args + " --out x.csv");
+    CHECK(r.code != 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+    CHECK(r.err.rfind("coopdyn: error: ", 0) == 0);
+    CHECK(entries(dir).empty());
+  }
+}
