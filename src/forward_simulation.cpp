@@ -244,6 +244,10 @@ struct ForwardSimulator::Impl {
     check(CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance), "CVodeSStolerances",
           t0);
     check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps", t0);
+    // No "t + h = t" warnings on stderr (a negative count silences them):
+    // a step that collapses ends in an IntegratorError that names the flag,
+    // and the command line's errors are one line.
+    check(CVodeSetMaxHnilWarns(mem, -1), "CVodeSetMaxHnilWarns", t0);
     if (options.max_step > 0.0) check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep", t0);
     if (options.initial_step > 0.0) check(CVodeSetInitStep(mem, options.initial_step), "CVodeSetInitStep", t0);
     if (options.max_order > 0) check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd", t0);
