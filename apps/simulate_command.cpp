@@ -8,6 +8,10 @@
 // Writes one CSV row per sample at --rate: the state columns of `coopdyn
 // inverse` (t .. ddalpha_22), then the torques applied and E; prints the run
 // statistics and the deviation from the task's own trajectory.
+//
+// --model pinned: the plant is the pinned beam (PlantModel::kPinned); the
+// analytic torques are then the pinned beam's (zero internal force), and the
+// CSV adds the forward dynamics' internal force and the speed residual.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -16,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -23,6 +28,7 @@
 
 #include "cli_options.hpp"
 #include "commands.hpp"
+#include "coopdyn/pinned.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/task/task.hpp"
 #include "csv_writer.hpp"
@@ -196,9 +202,21 @@ struct SimulateOptions {
   std::string torques;  // empty: the task's analytic inverse dynamics
   std::string interpolation = "hermite";
   std::string method = integrationMethodName(IntegrationMethod::kAdams);
+  std::string model = plantModelName(PlantModel::kPaper);
   IntegratorOptions integrator;
   bool quiet = false;
 };
+
+/// M's distance (m) from the nearest point of the task's path, sampled at 1 kHz.
+double distanceFromPath(const Trajectory& trajectory, double x, double y) {
+  const long n = trajectory.sampleCount(1000.0);
+  double best = std::numeric_limits<double>::infinity();
+  for (long k = 0; k < n; ++k) {
+    const Configuration q = trajectory.kinematics(static_cast<double>(k) / 1000.0).q;
+    best = std::min(best, std::hypot(q(kXM) - x, q(kYM) - y));
+  }
+  return best;
+}
 
 /// The state columns of `coopdyn inverse` (t .. ddalpha_22), then the torques and E.
 std::vector<std::string> simulateColumns() {
@@ -214,6 +232,8 @@ void runSimulate(SimulateOptions& o) {
   const double rate = o.task.rate();
   IntegratorOptions options = o.integrator;
   options.method = parseIntegrationMethod(o.method);
+  options.model = parsePlantModel(o.model);
+  const bool pinnedPlant = options.model == PlantModel::kPinned;
   // The analytic torques use the integrator's resistance law, so that they
   // reproduce the task exactly (up to the integration error).
   const Trajectory trajectory(p, task, options.resistance_width);
@@ -227,10 +247,20 @@ void runSimulate(SimulateOptions& o) {
   TorqueFunction torque;
   std::string source;
   if (o.torques.empty()) {
-    torque = [&trajectory](double t, const Configuration&, const WheelVector&) {
-      return trajectory.torques(t);
-    };
-    source = "the task's analytic inverse dynamics";
+    if (pinnedPlant) {
+      const double width = options.resistance_width;
+      torque = [&trajectory, width](double t, const Configuration&, const WheelVector&) {
+        const FormationState s = trajectory.kinematics(t);
+        return pinned::inverseDynamics(trajectory.parameters(), s.q, s.qN_dot, s.qN_ddot,
+                                       pinned::Allocation::zeroInternalForce(), width);
+      };
+      source = "the task's analytic inverse dynamics of the pinned beam (zero internal force)";
+    } else {
+      torque = [&trajectory](double t, const Configuration&, const WheelVector&) {
+        return trajectory.torques(t);
+      };
+      source = "the task's analytic inverse dynamics";
+    }
   } else {
     const auto scheme =
         o.interpolation == "linear" ? TorqueSchedule::Scheme::kLinear : TorqueSchedule::Scheme::kHermite;
@@ -254,8 +284,23 @@ void runSimulate(SimulateOptions& o) {
   simulator.reset(0.0, start.q, start.qN_dot);
   simulator.setStopTime(times.back());
 
-  CsvWriter csv(o.out, simulateColumns());
-  double position = 0.0, angle = 0.0, speed = 0.0;
+  std::vector<std::string> columns = simulateColumns();
+  if (pinnedPlant) {
+    columns.push_back("internal_force");
+    columns.push_back("speed_residual");
+  }
+  CsvWriter csv(o.out, columns);
+  double position = 0.0, angle = 0.0, speed = 0.0, residual = 0.0, constraint = 0.0;
+  // M's distance from the task's M and the beam's angle error at 4, 6, 8 s
+  // and the end (the times of ../shared/docs/pinned-beam.md's MuJoCo runs).
+  struct Checkpoint {
+    double t, distance, path, beam;
+  };
+  std::vector<Checkpoint> checkpoints;
+  for (const double c : {4.0, 6.0, 8.0}) {
+    if (c < duration) checkpoints.push_back({c, -1.0, -1.0, 0.0});
+  }
+  checkpoints.push_back({times.back(), -1.0, -1.0, 0.0});
   const auto begin = std::chrono::steady_clock::now();
   for (const double t : times) {
     const SimulationSample s = simulator.advance(t);
@@ -265,9 +310,24 @@ void runSimulate(SimulateOptions& o) {
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_ddot(i));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.tau(i));
     csv.add(s.energy);
+    if (pinnedPlant) {
+      csv.add(s.internal_force);
+      csv.add(s.speed_residual);
+      residual = std::max(residual, std::abs(s.speed_residual));
+      const Configuration q_dot = pinned::generalizedVelocity(p, s.q, s.qN_dot);
+      constraint = std::max(constraint, pinned::constraintResidual(p, s.q, q_dot).cwiseAbs().maxCoeff());
+    }
     csv.endRow();
     const FormationState ref = trajectory.kinematics(t);
     const Configuration e = s.q - ref.q;
+    for (Checkpoint& c : checkpoints) {
+      if (c.distance < 0.0 && t >= c.t - 0.5 / rate) {
+        c.t = t;
+        c.distance = std::hypot(e(kXM), e(kYM));
+        c.path = distanceFromPath(trajectory, s.q(kXM), s.q(kYM));
+        c.beam = e(kPhi);
+      }
+    }
     position = std::max({position, std::abs(e(kXM)), std::abs(e(kYM))});
     angle = std::max(angle, e.tail<7>().cwiseAbs().maxCoeff());
     speed = std::max(speed, (s.qN_dot - ref.qN_dot).cwiseAbs().maxCoeff());
@@ -287,8 +347,8 @@ void runSimulate(SimulateOptions& o) {
   csv.commit();
 
   if (!o.quiet) {
-    std::printf("coopdyn simulate: %ld samples over [0, %g] s to %s; torques: %s\n", n, duration,
-                o.out.c_str(), source.c_str());
+    std::printf("coopdyn simulate: %s, %ld samples over [0, %g] s to %s; torques: %s\n",
+                plantModelDescription(options.model), n, duration, o.out.c_str(), source.c_str());
     std::printf(
         "  CVODE %s, rtol %g, atol %g, resistance width %g rad/s: %ld steps, %ld rhs calls, "
         "%ld error-test failures, %.3f s\n",
@@ -298,6 +358,17 @@ void runSimulate(SimulateOptions& o) {
         "  deviation from the task's trajectory: %.3g m (x_M, y_M), %.3g rad (angles), %.3g rad/s "
         "(wheel speeds)\n",
         position, angle, speed);
+    for (const Checkpoint& c : checkpoints) {
+      std::printf(
+          "  at t = %g s: M %.3g m from the task's M (%.3g m from its path), beam angle error %.3g rad\n",
+          c.t, c.distance, c.path, c.beam);
+    }
+    if (pinnedPlant) {
+      std::printf(
+          "  rolling constraints (by construction + Baumgarte, k = %g 1/s): max |g . nu| %.3g m/s, "
+          "max |J_p q_dot| %.3g\n",
+          options.constraint_stabilization, residual, constraint);
+    }
   }
 }
 
@@ -323,6 +394,12 @@ void addSimulateCommand(CLI::App& app) {
           "between the torque file's samples: hermite (C1 cubic, slopes from the parabola through "
           "three samples, O(h^3)) or linear (O(h^2))")
       ->check(CLI::IsMember({"hermite", "linear"}));
+  own.add("model", o->model,
+          "the plant: paper (the paper's model) or pinned (the beam on a pin above each robot's axle "
+          "midpoint); the analytic torques are the chosen model's")
+      ->check(CLI::IsMember(plantModelNames()));
+  own.add("constraint_stabilization", i.constraint_stabilization,
+          "pinned: Baumgarte's k (1/s) that makes a speed residual g . nu decay as exp(-k t)");
   own.add("method", o->method, "adams (non-stiff, fixed-point iteration) or bdf (dense Newton)")
       ->check(CLI::IsMember(integrationMethodNames()));
   own.add("rtol", i.relative_tolerance, "CVODE relative tolerance");

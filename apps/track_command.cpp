@@ -55,6 +55,7 @@ struct TrackOptions {
   // BDF: K_D over the wheel-spin inertia Iz11 makes the loop stiff (at 1e-10,
   // about 95 000 Adams steps against 3 500 BDF steps on the default run).
   std::string method = integrationMethodName(IntegrationMethod::kBdf);
+  std::string plant = plantModelName(PlantModel::kPaper);
   double controller_width = kDefaultResistanceWidth;
   CLI::Option* controllerWidthOption = nullptr;
   std::string out = "track.csv";
@@ -85,6 +86,7 @@ void runTrack(TrackOptions& o) {
   tracking.controller = parseTrackingController(o.controller);
   tracking.rate = o.task.rate();
   tracking.integrator.method = parseIntegrationMethod(o.method);
+  tracking.integrator.model = parsePlantModel(o.plant);
   // --controller_width defaults to the plant's --resistance_width: the
   // matched model under which the adaptive loop's V cannot increase.
   if (o.controllerWidthOption->count() == 0) o.controller_width = tracking.integrator.resistance_width;
@@ -126,8 +128,9 @@ void runTrack(TrackOptions& o) {
   if (!o.quiet) {
     const double half = 0.5 * task.duration;
     const TrackingSummary s = summarizeTracking(result.samples, half);
-    std::printf("coopdyn track: %s, %zu samples over [0, %g] s to %s\n", o.controller.c_str(),
-                result.samples.size(), task.duration, o.out.c_str());
+    std::printf("coopdyn track: %s on the paper's model, plant: %s, %zu samples over [0, %g] s to %s\n",
+                o.controller.c_str(), plantModelDescription(tracking.integrator.model), result.samples.size(),
+                task.duration, o.out.c_str());
     std::printf("  wheel-angle error over t >= %g s: RMS %.3g rad, max %.3g rad\n", half, s.rmsAngleError,
                 s.maxAngleError);
     std::printf("  M ends %.4g m from the reference (non-holonomic: the transient's rolled distance stays)\n",
@@ -176,6 +179,12 @@ void addTrackCommand(CLI::App& app) {
   own.add("beam_mass_estimate", t.beam_mass_estimate, "adaptive: initial estimate of m0 (kg)");
   own.add("angle_offset", t.angle_offset, "initial wheel-angle error on every wheel (rad)");
   own.add("speed_offset", t.speed_offset, "initial wheel-speed error on every wheel (rad/s)");
+  own.add("plant", o->plant,
+          "the simulated plant: paper (the paper's model) or pinned (the pinned beam, the mechanism as "
+          "built); the controllers keep the paper's model")
+      ->check(CLI::IsMember(plantModelNames()));
+  own.add("constraint_stabilization", t.integrator.constraint_stabilization,
+          "pinned plant: Baumgarte's k (1/s) that makes a speed residual g . nu decay as exp(-k t)");
   own.add("method", o->method, "CVODE method: bdf (the loop is stiff) or adams")
       ->check(CLI::IsMember(integrationMethodNames()));
   own.add("rtol", t.integrator.relative_tolerance, "CVODE relative tolerance");

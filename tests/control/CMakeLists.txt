@@ -21,4 +21,15 @@ if(TARGET coopdyn_app)
            COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:coopdyn_app> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/track_default.csv
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_track_cli.cmake)
   set_tests_properties("coopdyn track: default run meets 1e-3 rad" PROPERTIES TIMEOUT 300 LABELS cli)
+  # The paper-model controllers against the pinned beam (measured at 50 Hz
+  # output: RMS 2.0e-3 rad, M 1.66 cm off at 20 s for adaptive Slotine-Li).
+  foreach(controller computed-torque slotine-li adaptive-slotine-li)
+    set(name "coopdyn track --plant pinned --controller ${controller}: RMS below 1e-2 rad, M within 3 cm")
+    add_test(NAME "${name}"
+             COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:coopdyn_app>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/track_pinned_${controller}.csv
+                     "-DARGS=--plant pinned --controller ${controller}" -DMAX_RMS=0.01 -DMAX_FINAL=0.03
+                     "-DEXPECT=plant: pinned-beam model" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_track_cli.cmake)
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 300 LABELS cli)
+  endforeach()
 endif()

@@ -1,6 +1,13 @@
-# Runs `coopdyn track` with its defaults (at 50 Hz output) and checks the
-# exit code, the CSV's leading columns and the printed RMS (< 1e-3 rad).
-execute_process(COMMAND ${APP} track --rate 50 --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# Runs `coopdyn track ${ARGS}` (at 50 Hz output) and checks the exit code, the
+# CSV's leading columns, the printed RMS (< MAX_RMS rad, default 1e-3), M's
+# final distance (< MAX_FINAL m, if given) and, if given, a text the summary
+# must contain (EXPECT).
+if(NOT DEFINED MAX_RMS)
+  set(MAX_RMS 0.001)
+endif()
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${APP} track ${args} --rate 50 --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "coopdyn track failed (${rc}): ${err}")
 endif()
@@ -11,18 +18,31 @@ string(FIND "${header}" "${expected}" at)
 if(NOT at EQUAL 0)
   message(FATAL_ERROR "unexpected CSV header: ${header}")
 endif()
+if(DEFINED EXPECT)
+  string(FIND "${out}" "${EXPECT}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the summary does not say \"${EXPECT}\": ${out}")
+  endif()
+endif()
 string(REGEX MATCH "RMS ([0-9.e+-]+) rad" m "${out}")
 if(NOT m)
   message(FATAL_ERROR "no RMS in the summary: ${out}")
 endif()
 set(rms ${CMAKE_MATCH_1})
-# CMake compares numbers as doubles only in plain decimal: check the exponent form.
+# CMake compares numbers as doubles only in plain decimal; %.3g uses the
+# exponent form only below 1e-4.
 if(rms MATCHES "e")
   string(REGEX MATCH "e-([0-9]+)" e "${rms}")
-  if(NOT e OR CMAKE_MATCH_1 LESS 4)
-    message(FATAL_ERROR "RMS ${rms} rad is not below 1e-3")
+  if(NOT e OR CMAKE_MATCH_1 LESS 4 OR MAX_RMS LESS 0.0001)
+    message(FATAL_ERROR "RMS ${rms} rad is not below ${MAX_RMS}")
   endif()
-elseif(NOT rms LESS 0.001)
-  message(FATAL_ERROR "RMS ${rms} rad is not below 1e-3")
+elseif(NOT rms LESS MAX_RMS)
+  message(FATAL_ERROR "RMS ${rms} rad is not below ${MAX_RMS}")
 endif()
-message(STATUS "coopdyn track: RMS ${rms} rad")
+if(DEFINED MAX_FINAL)
+  string(REGEX MATCH "M ends ([0-9.]+) m" m "${out}")
+  if(NOT m OR NOT CMAKE_MATCH_1 LESS MAX_FINAL)
+    message(FATAL_ERROR "M's final distance is not below ${MAX_FINAL} m: ${out}")
+  endif()
+endif()
+message(STATUS "coopdyn track ${ARGS}: RMS ${rms} rad")

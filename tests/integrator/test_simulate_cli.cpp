@@ -222,3 +222,111 @@ TEST_CASE("coopdyn simulate reports bad input and integrator failures in one lin
   // No partial output is left behind.
   CHECK_FALSE(std::ifstream(kDir + "/cli_bad.csv").good());
 }
+
+// ------------------------------------------------------------ --model pinned
+
+namespace {
+
+// M's distance (m) from the task's M and the beam's angle error (rad) at the
+// CSV's sample nearest to t.
+std::pair<double, double> offTask(const Csv& csv, double t) {
+  const coopdyn::Trajectory trajectory(coopdyn::Parameters::defaults(), coopdyn::Task::defaultTask());
+  std::size_t k = 0;
+  while (k + 1 < csv.rows.size() && csv.rows[k][0] < t - 1e-9) ++k;
+  const coopdyn::Configuration ref = trajectory.kinematics(csv.rows[k][0]).q;
+  const auto& row = csv.rows[k];
+  return {std::hypot(row[1 + coopdyn::kXM] - ref(coopdyn::kXM), row[1 + coopdyn::kYM] - ref(coopdyn::kYM)),
+          row[1 + coopdyn::kPhi] - ref(coopdyn::kPhi)};
+}
+
+}  // namespace
+
+TEST_CASE("coopdyn simulate --model pinned reproduces the default task with the pinned torques",
+          "[cli][simulate][pinned]") {
+  const Run r = runCoopdyn("simulate --model pinned --rate 100 --out cli_pinned.csv");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("coopdyn simulate: pinned-beam model, 2001 samples") &&
+                        Catch::Contains("inverse dynamics of the pinned beam") &&
+                        Catch::Contains("max |g . nu|"));
+  const Csv sim = readCsv("cli_pinned.csv");
+  REQUIRE(sim.header.size() == 25);
+  CHECK(sim.header[23] == "internal_force");
+  CHECK(sim.header[24] == "speed_residual");
+  const std::vector<double> e = deviation(sim, coopdyn::kDefaultResistanceWidth);
+  // Measured: 2.6e-8 m, 4.4e-7 rad (Adams, the defaults).
+  CHECK(e[0] < 1e-6);
+  CHECK(e[1] < 1e-6);
+  double residual = 0.0;
+  for (const auto& row : sim.rows) residual = std::max(residual, std::abs(row[24]));
+  CHECK(residual < 1e-12);  // measured 3e-14 m/s
+  // The paper's model as the plant prints its own name.
+  const Run paper = runCoopdyn("simulate --rate 10 --out cli_paper.csv");
+  REQUIRE(paper.code == 0);
+  CHECK_THAT(paper.out, Catch::StartsWith("coopdyn simulate: paper's model, "));
+  CHECK(readCsv("cli_paper.csv").header.size() == 23);
+}
+
+TEST_CASE(
+    "coopdyn simulate --model pinned --torques: the pinned torques reproduce the task, the paper's do not",
+    "[cli][simulate][pinned]") {
+  // Both torque files with the simulator's resistance law, at 1 kHz.
+  REQUIRE(runCoopdyn("inverse --resistance_width 0.01 --out cli_tau_paper.csv").code == 0);
+  REQUIRE(runCoopdyn("inverse --model pinned --resistance_width 0.01 --out cli_tau_pinned.csv").code == 0);
+  const Run a = runCoopdyn("simulate --model pinned --torques cli_tau_pinned.csv --out cli_open_pinned.csv");
+  INFO(a.err);
+  REQUIRE(a.code == 0);
+  const std::vector<double> e = deviation(readCsv("cli_open_pinned.csv"), coopdyn::kDefaultResistanceWidth);
+  CHECK(e[0] < 1e-6);  // measured 1.1e-7 m
+  CHECK(e[1] < 1e-5);  // measured 1.5e-6 rad (the torque file's Hermite interpolation)
+  const Run b = runCoopdyn("simulate --model pinned --torques cli_tau_paper.csv --out cli_open_paper.csv");
+  INFO(b.err);
+  REQUIRE(b.code == 0);
+  // What the paper's torques do to the pinned beam, open loop (measured: M
+  // 0.090 m from the task's M at 4 s, 0.575 m at 6 s, 0.997 m at 8 s, 4.16 m
+  // at 20 s; the beam 0.86 rad off at 6 s). MuJoCo (shared/docs/pinned-beam.md):
+  // 0.09 m, 0.82 m, 1.45 m, 0.42 rad.
+  const Csv open = readCsv("cli_open_paper.csv");
+  const auto at4 = offTask(open, 4.0), at6 = offTask(open, 6.0), at8 = offTask(open, 8.0),
+             at20 = offTask(open, 20.0);
+  CHECK(at4.first > 0.05);
+  CHECK(at4.first < 0.15);
+  CHECK(at6.first > 0.3);
+  CHECK(at8.first > 0.5);
+  CHECK(at20.first > 1.0);
+  CHECK(std::abs(at6.second) > 0.3);
+}
+
+TEST_CASE("coopdyn simulate --model pinned: bad input and an integrator failure in one line",
+          "[cli][simulate][pinned]") {
+  // Opposite wheel torques on each robot spin the abreast formation off its
+  // perpendicular set, where the pinned beam's constraint is singular: CVODE
+  // runs out of steps.
+  std::ofstream(kDir + "/cli_spin.csv")
+      << "t,tau_11,tau_21,tau_12,tau_22\n0,0,0,0,0\n1,50,-50,-50,50\n2,0,0,0,0\n"
+         "20,0,0,0,0\n";
+  struct Case {
+    std::string args;
+    int code;
+    const char* expect;
+  };
+  for (const Case& c :
+       {Case{"simulate --model pinned --formation abreast --torques cli_spin.csv", 1, "CV_TOO_MUCH_WORK"},
+        Case{"simulate --model rigid", 2, "--model"},
+        Case{"simulate --model pinned --constraint_stabilization -1", 1, "constraint_stabilization"},
+        Case{"track --plant rigid", 2, "--plant"},
+        Case{"track --plant pinned --constraint_stabilization nan", 1, "constraint_stabilization"}}) {
+    INFO(c.args);
+    const Run r = runCoopdyn(c.args + " --out cli_bad_pinned.csv");
+    CHECK(r.code == c.code);
+    // coopdyn's error is one line, the last; SUNDIALS 6 prints its own
+    // "[CVODE ERROR]" block before it (silencing that takes CVodeSetErrFile,
+    // an API that SUNDIALS 7 removed).
+    const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+    CHECK_THAT(last, Catch::StartsWith("coopdyn: error: ") && Catch::Contains(c.expect));
+    CHECK(std::count(last.begin(), last.end(), '\n') == 1);
+    CHECK(r.err.find("coopdyn: error: ") == r.err.rfind("coopdyn: error: "));
+    CHECK(r.err.find("CVODE WARNING") == std::string::npos);
+    CHECK_FALSE(std::ifstream(kDir + "/cli_bad_pinned.csv").good());
+  }
+}

@@ -17,6 +17,12 @@
 /// path. With the default 0.2 rad on every wheel that is 0.2 r = 1.65 cm
 /// along the start heading, removed by nothing the wheel-space controller
 /// can see.
+///
+/// The plant. integrator.model chooses it (TrackingOptions::integrator):
+/// the paper's model by default, or the pinned beam (PlantModel::kPinned),
+/// the mechanism as built. The controllers always use the paper's model, so a
+/// pinned plant is the honest test of a model-based controller: its model is
+/// wrong in structure (the paper's phi tie), not only in its parameters.
 
 #include <cmath>
 #include <limits>
@@ -25,13 +31,14 @@
 #include <vector>
 
 #include "coopdyn/control/controllers.hpp"
-#include "coopdyn/core/errors.hpp"
-#include "coopdyn/core/validation.hpp"
-#include "coopdyn/simulation/forward_simulation.hpp"
-#include "coopdyn/core/parameters.hpp"
 #include "coopdyn/control/regressor.hpp"
-#include "coopdyn/task/task.hpp"
+#include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/types.hpp"
+#include "coopdyn/core/validation.hpp"
+#include "coopdyn/pinned/kinematics.hpp"
+#include "coopdyn/simulation/forward_simulation.hpp"
+#include "coopdyn/task/task.hpp"
 
 namespace coopdyn {
 
@@ -185,7 +192,8 @@ inline Parameters trackingModel(const Parameters& p, const TrackingOptions& o, b
 /// parameters p along `task` from t = 0 to task.duration, sampled at o.rate.
 /// The reference is the task's wheel motion (TrajectoryT::kinematics); the
 /// start is the reference's q with o.angle_offset added to each wheel angle
-/// and its wheel speeds plus o.speed_offset. CVODE restarts at the task's
+/// and its wheel speeds plus o.speed_offset (for the pinned plant, the
+/// feasible wheel speeds nearest to those, pinned::feasibleWheelSpeeds()). CVODE restarts at the task's
 /// profile breakpoints (where the reference jerk, so the torque's slope, jumps).
 /// @throws ParameterError (parameters, gains, options), TrajectoryError, IntegratorError
 inline TrackingResult simulateTracking(const Parameters& p, const Task& task, const TrackingOptions& o) {
@@ -257,7 +265,8 @@ inline TrackingResult simulateTracking(const Parameters& p, const Task& task, co
   const FormationState start = trajectory.kinematics(0.0);
   Configuration q0 = start.q;
   for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) q0(c) += o.angle_offset;
-  const WheelVector u0 = start.qN_dot + WheelVector::Constant(o.speed_offset);
+  WheelVector u0 = start.qN_dot + WheelVector::Constant(o.speed_offset);
+  if (o.integrator.model == PlantModel::kPinned) u0 = pinned::feasibleWheelSpeeds(p, q0, u0);
   const DynamicParameters thetaModel = dynamicParameters(model);
   if (adaptive) {
     sim.reset(0.0, q0, u0, ControllerState(thetaModel));
