@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds coopdyn (Release) and runs the main job:
 # inverse dynamics of the embedded default task into out/inverse.csv, and the
-# paper's figures 4, 5 and 6 as PNG.
+# paper's figures 4, 5 and 6 as PNG; the pinned-beam model on the same task
+# into out/inverse_pinned.csv, and out/models.png, which compares the models.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 COOPDYN_SKIP_PINOCCHIO=1 bash scripts/install-deps.sh  # Pinocchio is only a benchmark peer
@@ -11,4 +12,6 @@ cmake --build build/release -j "$(nproc)" --target coopdyn_cli
 mkdir -p out
 build/release/apps/coopdyn inverse --out out/inverse.csv
 /usr/bin/python3 apps/plot_figures.py out/inverse.csv --outdir out
+build/release/apps/coopdyn inverse --model pinned --out out/inverse_pinned.csv
+/usr/bin/python3 apps/plot_models.py out/inverse_pinned.csv --out out/models.png
 ls -l out

@@ -21,5 +21,16 @@ if(TARGET coopdyn_app AND EXISTS /usr/bin/python3)
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/apps/plot_figures.py' a.csv --config c.toml --outdir figs && \
 test -s figs/fig4.png && test -s figs/fig5.png && test -s figs/fig6.png")
     set_tests_properties("cli: plot_figures.py writes Fig. 4, 5 and 6 as PNG" PROPERTIES LABELS cli TIMEOUT 120)
+    set(models_dir ${CMAKE_CURRENT_BINARY_DIR}/work/plot_models)
+    add_test(NAME "cli: plot_models.py draws both models' torques, the pin forces and the friction demand"
+             COMMAND sh -c "rm -rf '${models_dir}' && mkdir -p '${models_dir}' && cd '${models_dir}' && \
+'$<TARGET_FILE:coopdyn_app>' inverse --model pinned --rate 50 --duration 10 --out p.csv && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/apps/plot_models.py' p.csv --out models.png > peaks.txt && \
+test -s models.png && grep -q 'peak |tau|, pinned-beam model' peaks.txt && grep -q 'peak friction demand' peaks.txt && \
+'$<TARGET_FILE:coopdyn_app>' inverse --rate 50 --duration 10 --out paper.csv && \
+! /usr/bin/python3 '${PROJECT_SOURCE_DIR}/apps/plot_models.py' paper.csv --out no.png 2> err.txt && \
+grep -q 'coopdyn inverse --model pinned' err.txt && test ! -e no.png")
+    set_tests_properties("cli: plot_models.py draws both models' torques, the pin forces and the friction demand"
+                         PROPERTIES LABELS cli TIMEOUT 120)
   endif()
 endif()
