@@ -24,18 +24,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_figures import WHEELS, read_csv  # noqa: E402  (apps/, the script's own directory)
 
-WHEELS = [("11", "robot 1, right wheel"), ("21", "robot 1, left wheel"),
-          ("12", "robot 2, right wheel"), ("22", "robot 2, left wheel")]
 PAPER = "paper's model"
 PINNED = "pinned-beam model"
 
 
-def read_csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    d = {name: data[:, i] for i, name in enumerate(header)}
+def read_pinned_csv(path):
+    d = read_csv(path)
     missing = [c for c in ("tau_paper_11", "internal_force", "F1_x", "mu_11") if c not in d]
     if missing:
         sys.exit(f"plot_models.py: {path} has no column {missing[0]}: "
@@ -97,7 +93,7 @@ def main(argv):
     parser.add_argument("csv", help="CSV written by `coopdyn inverse --model pinned`")
     parser.add_argument("--out", default="models.png", help="PNG file to write")
     args = parser.parse_args(argv)
-    d = read_csv(args.csv)
+    d = read_pinned_csv(args.csv)
     figure(d, args.out)
     for label, value, unit in peaks(d):
         print(f"{label}: {value:.4g} {unit}".rstrip())
