@@ -267,6 +267,22 @@ TEST_CASE("coopdyn simulate --model pinned reproduces the default task with the 
   CHECK(readCsv("cli_paper.csv").header.size() == 23);
 }
 
+TEST_CASE("coopdyn simulate --model pinned and track --plant pinned: --save-config names the model",
+          "[cli][simulate][pinned]") {
+  REQUIRE(
+      runCoopdyn("simulate --model pinned --rate 10 --save-config cli_pinned.toml --out cli_p1.csv").code ==
+      0);
+  CHECK_THAT(slurp(kDir + "/cli_pinned.toml"),
+             Catch::Contains("model = \"pinned\"\n") && Catch::Contains("constraint_stabilization = 1\n"));
+  REQUIRE(runCoopdyn("simulate --config cli_pinned.toml --out cli_p2.csv").code == 0);
+  CHECK(slurp(kDir + "/cli_p1.csv") == slurp(kDir + "/cli_p2.csv"));
+  const Run t =
+      runCoopdyn("track --plant pinned --duration 2 --rate 10 --save-config cli_track.toml --out cli_t.csv");
+  REQUIRE(t.code == 0);
+  CHECK_THAT(t.out, Catch::Contains("plant: pinned-beam model"));
+  CHECK_THAT(slurp(kDir + "/cli_track.toml"), Catch::Contains("plant = \"pinned\"\n"));
+}
+
 TEST_CASE(
     "coopdyn simulate --model pinned --torques: the pinned torques reproduce the task, the paper's do not",
     "[cli][simulate][pinned]") {
