@@ -144,48 +144,49 @@ void runInverse(InverseOptions& o) {
     for (int i = 0; i < kNumCoordinates; ++i) csv.add(s.q(i));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_dot(i));
     for (int i = 0; i < kNumWheels; ++i) csv.add(s.qN_ddot(i));
-    if (!pinnedModel) {
-      for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));
-      csv.add(s.path.v.value);
-      csv.add(s.path.omega.value);
-      for (int i = 0; i < kNumConstraints; ++i) csv.add(pt.lambda(i));
-      csv.add(pt.energy);
-      csv.add(pt.power);
-    } else {
-      const pinned::TorqueFamilyT<double> family = pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, o.resistance_width);
+    // The pinned beam's torques and forces at the internal force the allocation picks.
+    pinned::Forces f;
+    WheelVector tau = pt.tau;
+    double energy = pt.energy, power = pt.power;
+    if (pinnedModel) {
+      const pinned::TorqueFamilyT<double> family =
+          pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, o.resistance_width);
       const double internal = family.internalForce(allocation);
-      const WheelVector tau = family.torques(internal);
-      const pinned::Forces f = pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, internal);
+      tau = family.torques(internal);
+      f = pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, internal);
+      energy = pinned::kineticEnergy(p, s.q, s.qN_dot);
+      power = torquePower(s.qN_dot, tau);
       for (int i = 0; i < kNumWheels; ++i) {
         if (f.mu(i) > o.mu) {
-          throw ImpossibleTaskError("impossible task: wheel " + std::string(kWheelNames[i]) + " needs friction " +
-                                    formatDouble(f.mu(i)) + " at t = " + formatDouble(t) + " s, more than --mu " +
-                                    formatDouble(o.mu));
+          char what[200];
+          std::snprintf(what, sizeof what,
+                        "impossible task: wheel %s needs friction %.4g at t = %.6g s, more than --mu %.6g",
+                        kWheelNames[i], f.mu(i), t, o.mu);
+          throw ImpossibleTaskError(what);
         }
       }
-      for (int i = 0; i < kNumWheels; ++i) csv.add(tau(i));
-      csv.add(s.path.v.value);
-      csv.add(s.path.omega.value);
-      csv.add(pinned::kineticEnergy(p, s.q, s.qN_dot));
-      csv.add(torquePower(s.qN_dot, tau));
-      csv.add(s.path.theta);
-      csv.add(s.robots.steering.delta);
-      for (int i = 0; i < 4; ++i) csv.add(s.robots.nu(i));
-      for (int i = 0; i < 5; ++i) csv.add(pt.rigidBeam(i));
-      for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));
+    }
+    for (int i = 0; i < kNumWheels; ++i) csv.add(tau(i));
+    csv.add(s.path.v.value);
+    csv.add(s.path.omega.value);
+    if (!pinnedModel) {
+      for (int i = 0; i < kNumConstraints; ++i) csv.add(pt.lambda(i));
+    }
+    csv.add(energy);
+    csv.add(power);
+    csv.add(s.path.theta);
+    csv.add(s.robots.steering.delta);
+    for (int i = 0; i < 4; ++i) csv.add(s.robots.nu(i));
+    for (int i = 0; i < 5; ++i) csv.add(pt.rigidBeam(i));
+    if (pinnedModel) {
+      for (int i = 0; i < kNumWheels; ++i) csv.add(pt.tau(i));  // the paper model's, tau_paper_ij
       for (int i = 0; i < 2; ++i) csv.add(f.F1(i));
       for (int i = 0; i < 2; ++i) csv.add(f.F2(i));
       csv.add(f.internal_force);
       for (int i = 0; i < kNumWheels; ++i) csv.add(f.Fx(i));
       for (int i = 0; i < 2; ++i) csv.add(f.Fy(i));
       for (int i = 0; i < kNumWheels; ++i) csv.add(f.mu(i));
-      csv.endRow();
-      continue;
     }
-    csv.add(s.path.theta);
-    csv.add(s.robots.steering.delta);
-    for (int i = 0; i < 4; ++i) csv.add(s.robots.nu(i));
-    for (int i = 0; i < 5; ++i) csv.add(pt.rigidBeam(i));
     csv.endRow();
   }
   if (o.config.saveRequested()) {
