@@ -303,3 +303,36 @@ TEST_CASE("pinned plant: options out of range raise IntegratorOptionError", "[in
   CHECK(coopdyn::parsePlantModel("paper") == PlantModel::kPaper);
   CHECK_THROWS_AS(coopdyn::parsePlantModel("rigid"), coopdyn::IntegratorOptionError);
 }
+
+TEST_CASE("pinned plant: torques that spin the abreast formation off its perpendicular set fail typed",
+          "[integrator][pinned][errors]") {
+  // Opposite torques on each robot's wheels turn both robots off the
+  // perpendicular set, where the feasibility row returns with vanishing
+  // coefficients: the internal force grows without bound, the step collapses
+  // and CVODE gives up after max_steps (the CLI's integrator-failure case).
+  const Parameters p = Parameters::defaults();
+  Task task = Task::defaultTask();
+  task.formation = coopdyn::Formation::kAbreast;
+  const Trajectory trajectory(p, task);
+  const coopdyn::FormationState start = trajectory.kinematics(0.0);
+  const auto spin = [](double t, const Configuration&, const WheelVector&) {
+    const double a = 50.0 * std::max(0.0, 1.0 - std::abs(t - 1.0));  // the hat 0 -> 50 -> 0 N m over [0, 2] s
+    WheelVector tau;
+    tau << a, -a, -a, a;
+    return tau;
+  };
+  IntegratorOptions o = pinnedOptions();
+  o.max_steps = 20000;
+  ForwardSimulator sim(p, spin, o);
+  sim.reset(0.0, start.q, start.qN_dot);
+  try {
+    for (int k = 1; k <= 200; ++k) sim.advance(0.01 * k);
+    FAIL("no IntegratorError");
+  } catch (const IntegratorError& e) {
+    INFO(e.what());
+    CHECK(e.function() == "CVode");
+    CHECK(e.flagName() == "CV_TOO_MUCH_WORK");
+    CHECK(e.time() > 0.0);
+    CHECK(e.time() < 1.0);
+  }
+}
