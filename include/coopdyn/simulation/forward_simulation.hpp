@@ -224,7 +224,8 @@ struct IntegratorOptions {
   /// the drift is the integrator's and stays tiny; what k adds is that a
   /// residual that does arise (a start within the reset() tolerance, a
   /// feedback controller's torques) decays instead of persisting. k = 1/s
-  /// gave the smallest residual at the loose tolerance and costs no steps;
+  /// gave the smallest residual at the loose tolerance for about the steps of
+  /// k = 0 (1190 on the full default run);
   /// k >= 10/s raised the residual there, k >= 100/s costs 3-22 times the
   /// steps (a time constant 1/k that Adams must resolve).
   double constraint_stabilization = kDefaultConstraintStabilization;
