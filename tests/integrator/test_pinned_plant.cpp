@@ -336,3 +336,31 @@ TEST_CASE("pinned plant: torques that spin the abreast formation off its perpend
     CHECK(e.time() < 1.0);
   }
 }
+
+TEST_CASE("pinned plant: with stabilization k a speed residual decays as exp(-k t); without it, it stays",
+          "[integrator][pinned][stabilization]") {
+  const Parameters p = Parameters::defaults();
+  const auto coast = [](double, const Configuration&, const WheelVector& w) { return (0.05 * w).eval(); };
+  const Configuration q0 = Configuration::Zero();  // tandem: both robots along the beam
+  WheelVector w0 = WheelVector::Constant(2.0);
+  const WheelVector nu = coopdyn::robotVelocities(p, w0);
+  // Robot 1's wheels a little faster: a residual just inside reset()'s tolerance.
+  const double residual0 = 0.9 * coopdyn::kFeasibilityTolerance * (1.0 + std::abs(nu(0)) + std::abs(nu(2)));
+  w0(coopdyn::kWheel11) += residual0 / p.r;
+  w0(coopdyn::kWheel21) += residual0 / p.r;
+  REQUIRE(coopdyn::pinned::speedResidual(p, q0, w0) == Approx(residual0).epsilon(1e-6));
+  for (const double k : {0.0, 1.0, 5.0}) {
+    IntegratorOptions o = pinnedOptions();
+    o.constraint_stabilization = k;
+    ForwardSimulator sim(p, coast, o);
+    sim.reset(0.0, q0, w0);
+    const double residual = sim.advance(3.0).speed_residual;
+    std::printf("[pinned stabilization] k = %g 1/s: g.nu %.3g m/s at 0 s, %.3g m/s at 3 s (exp(-3k) %.3g)\n",
+                k, residual0, residual, std::exp(-3.0 * k));
+    if (k == 0.0) {
+      CHECK(residual == Approx(residual0).epsilon(1e-3));
+    } else {
+      CHECK(residual == Approx(residual0 * std::exp(-3.0 * k)).epsilon(1e-2).margin(1e-15));
+    }
+  }
+}
