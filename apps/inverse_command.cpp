@@ -11,8 +11,8 @@
 // demand (pinned::forces); with --mu, a task that demands more friction
 // anywhere is refused.
 
-#include <cmath>
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -48,7 +48,7 @@ struct InverseOptions {
   std::string out = "inverse.csv";
   double resistance_width = 0.0;  // rad/s; 0 = the model's exact sign
   std::string model = plantModelName(PlantModel::kPaper);
-  std::string allocation;  // empty: zero-internal, unless --internal_force is given
+  std::string allocation;       // empty: zero-internal, unless --internal_force is given
   double internal_force = 0.0;  // N, tension positive; used only when given
   double mu = std::numeric_limits<double>::infinity();  // available friction; checked only when given
   CLI::Option* allocationOption = nullptr;
@@ -95,17 +95,20 @@ pinned::Allocation resolveAllocation(InverseOptions& o) {
   const bool prescribed = o.internalForceOption->count() > 0;
   if (prescribed) {
     if (!std::isfinite(o.internal_force)) {
-      throw ParameterError("internal_force", "= " + formatDouble(o.internal_force) +
-                                                 " must be finite (N, tension positive)");
+      throw ParameterError("internal_force",
+                           "= " + formatDouble(o.internal_force) + " must be finite (N, tension positive)");
     }
     if (!o.allocation.empty()) {
-      throw ParameterError("internal_force", "prescribes the internal force; it cannot be combined with "
-                                             "--allocation " + o.allocation);
+      throw ParameterError("internal_force",
+                           "prescribes the internal force; it cannot be combined with "
+                           "--allocation " +
+                               o.allocation);
     }
     return pinned::Allocation::prescribedInternalForce(o.internal_force);
   }
   if (o.allocation.empty()) o.allocation = kZeroInternal;
-  return o.allocation == kMinTorque ? pinned::Allocation::minimumTorque() : pinned::Allocation::zeroInternalForce();
+  return o.allocation == kMinTorque ? pinned::Allocation::minimumTorque()
+                                    : pinned::Allocation::zeroInternalForce();
 }
 
 void runInverse(InverseOptions& o) {
@@ -120,7 +123,8 @@ void runInverse(InverseOptions& o) {
   if (!pinnedModel) {
     for (const CLI::Option* option : {o.allocationOption, o.internalForceOption, o.muOption}) {
       if (option->count() > 0) {
-        throw ParameterError(option->get_name().substr(2), "is an option of the pinned beam: give --model pinned");
+        throw ParameterError(option->get_name().substr(2),
+                             "is an option of the pinned beam: give --model pinned");
       }
     }
   }
@@ -218,10 +222,11 @@ void addInverseCommand(CLI::App& app) {
   o->own.add("resistance_width", o->resistance_width,
              "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "
              "Give coopdyn simulate's width (default 0.01) to get torques it reproduces open loop");
-  o->own.add("model", o->model,
-             "paper (the paper's model, eq. 4.4) or pinned (the beam on a pin above each robot's axle "
-             "midpoint, the mechanism as built: its torques, the paper's beside them, pin, internal and "
-             "ground forces, friction demand)")
+  o->own
+      .add("model", o->model,
+           "paper (the paper's model, eq. 4.4) or pinned (the beam on a pin above each robot's axle "
+           "midpoint, the mechanism as built: its torques, the paper's beside them, pin, internal and "
+           "ground forces, friction demand)")
       ->check(CLI::IsMember(plantModelNames()));
   o->allocationOption =
       o->own.addDerived("allocation", o->allocation,

@@ -381,12 +381,17 @@ void checkPinnedFromState(const Csv& csv, const Parameters& p) {
     const WheelVector ref = pinned::torqueFamily(p, q, qd, qdd).torques(s);
     worstTau = std::max(worstTau, (tau - ref).cwiseAbs().maxCoeff() / (1e-3 + ref.cwiseAbs().maxCoeff()));
     const WheelVector pref = inverseDynamics(p, q, qd, qdd);
-    worstPaper = std::max(worstPaper, (paper - pref).cwiseAbs().maxCoeff() / (1e-3 + pref.cwiseAbs().maxCoeff()));
+    worstPaper =
+        std::max(worstPaper, (paper - pref).cwiseAbs().maxCoeff() / (1e-3 + pref.cwiseAbs().maxCoeff()));
     const pinned::Forces f = pinned::forces(p, q, qd, qdd, s);
-    const double F[] = {f.F1(0), f.F1(1), f.F2(0), f.F2(1), f.Fx(0), f.Fx(1), f.Fx(2), f.Fx(3), f.Fy(0), f.Fy(1)};
-    const char* names[] = {"F1_x", "F1_y", "F2_x", "F2_y", "Fx_11", "Fx_21", "Fx_12", "Fx_22", "Fy_1", "Fy_2"};
-    for (int i = 0; i < 10; ++i) worstForce = std::max(worstForce, std::abs(csv.at(k, names[i]) - F[i]) / (1e-3 + std::abs(F[i])));
-    for (int i = 0; i < 4; ++i) worstMu = std::max(worstMu, std::abs(csv.at(k, std::string("mu_") + kWheels[i]) - f.mu(i)));
+    const double F[] = {f.F1(0), f.F1(1), f.F2(0), f.F2(1), f.Fx(0),
+                        f.Fx(1), f.Fx(2), f.Fx(3), f.Fy(0), f.Fy(1)};
+    const char* names[] = {"F1_x",  "F1_y",  "F2_x",  "F2_y", "Fx_11",
+                           "Fx_21", "Fx_12", "Fx_22", "Fy_1", "Fy_2"};
+    for (int i = 0; i < 10; ++i)
+      worstForce = std::max(worstForce, std::abs(csv.at(k, names[i]) - F[i]) / (1e-3 + std::abs(F[i])));
+    for (int i = 0; i < 4; ++i)
+      worstMu = std::max(worstMu, std::abs(csv.at(k, std::string("mu_") + kWheels[i]) - f.mu(i)));
     const double E = pinned::kineticEnergy(p, q, qd);
     worstE = std::max(worstE, std::abs(csv.at(k, "E") - E) / (1e-3 + E));
     REQUIRE(std::abs(csv.at(k, "P") - tau.dot(qd)) <= 1e-12 * (1.0 + std::abs(tau.dot(qd))));
@@ -417,11 +422,13 @@ TEST_CASE("coopdyn inverse --model pinned writes the pinned beam's torques, forc
         std::vector<std::string>(a.header.begin(), a.header.begin() + tau22 + 1));
   REQUIRE(b.rows.size() == a.rows.size());
   for (std::size_t k = 0; k < a.rows.size(); k += 101) {
-    for (std::size_t c = 0; c < static_cast<std::size_t>(a.col("tau_11")); ++c) REQUIRE(b.rows[k][c] == a.rows[k][c]);
-    for (const char* w : kWheels) REQUIRE(b.at(k, std::string("tau_paper_") + w) == a.at(k, std::string("tau_") + w));
+    for (std::size_t c = 0; c < static_cast<std::size_t>(a.col("tau_11")); ++c)
+      REQUIRE(b.rows[k][c] == a.rows[k][c]);
+    for (const char* w : kWheels)
+      REQUIRE(b.at(k, std::string("tau_paper_") + w) == a.at(k, std::string("tau_") + w));
   }
-  for (const char* name : {"tau_paper_11", "tau_paper_22", "F1_x", "F1_y", "F2_x", "F2_y", "internal_force", "Fx_11",
-                           "Fx_22", "Fy_1", "Fy_2", "mu_11", "mu_22", "E", "P", "v", "omega"}) {
+  for (const char* name : {"tau_paper_11", "tau_paper_22", "F1_x", "F1_y", "F2_x", "F2_y", "internal_force",
+                           "Fx_11", "Fx_22", "Fy_1", "Fy_2", "mu_11", "mu_22", "E", "P", "v", "omega"}) {
     CHECK(std::count(b.header.begin(), b.header.end(), name) == 1);
   }
   CHECK(std::count(b.header.begin(), b.header.end(), "lambda_3") == 0);  // a moment no pin carries
@@ -439,8 +446,11 @@ TEST_CASE("coopdyn inverse --model pinned writes the pinned beam's torques, forc
 TEST_CASE("coopdyn inverse --model pinned: --allocation min-torque and --internal_force", "[cli][pinned]") {
   const fs::path dir = workDir("pinned_allocation");
   REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --out zero.csv").code == 0);
-  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --allocation min-torque --out min.csv").code == 0);
-  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --internal_force -2.5 --out s.csv").code == 0);
+  REQUIRE(
+      run(dir, "inverse --model pinned --duration 6 --rate 200 --allocation min-torque --out min.csv").code ==
+      0);
+  REQUIRE(run(dir, "inverse --model pinned --duration 6 --rate 200 --internal_force -2.5 --out s.csv").code ==
+          0);
   const Csv zero = readCsv(dir / "zero.csv"), min = readCsv(dir / "min.csv"), s = readCsv(dir / "s.csv");
   const Parameters p = Parameters::defaults();
   checkPinnedFromState(min, p);
@@ -469,12 +479,15 @@ TEST_CASE("coopdyn inverse --model pinned --mu refuses a task that needs more fr
   CHECK(entries(dir) == std::vector<std::string>{"ok.csv"});
 }
 
-TEST_CASE("coopdyn inverse --model pinned: --save-config names the model and reproduces the CSV", "[cli][pinned]") {
+TEST_CASE("coopdyn inverse --model pinned: --save-config names the model and reproduces the CSV",
+          "[cli][pinned]") {
   for (const std::string& args : {std::string(), std::string("--allocation min-torque"),
                                   std::string("--internal_force 3 --mu 0.5 --formation abreast")}) {
     INFO(args);
     const fs::path dir = workDir("pinned_config");
-    REQUIRE(run(dir, "inverse --model pinned --duration 5 " + args + " --save-config c.toml --out a.csv").code == 0);
+    REQUIRE(
+        run(dir, "inverse --model pinned --duration 5 " + args + " --save-config c.toml --out a.csv").code ==
+        0);
     const std::string config = slurp(dir / "c.toml");
     CHECK(config.find("model = \"pinned\"\n") != std::string::npos);
     REQUIRE(run(dir, "inverse --config c.toml --out b.csv").code == 0);
@@ -487,7 +500,8 @@ TEST_CASE("coopdyn inverse --model pinned: --save-config names the model and rep
   CHECK(slurp(dir / "c.toml").find("model = \"paper\"\n") != std::string::npos);
 }
 
-TEST_CASE("coopdyn inverse --model pinned, bad input: one-line error, non-zero exit, no CSV", "[cli][pinned]") {
+TEST_CASE("coopdyn inverse --model pinned, bad input: one-line error, non-zero exit, no CSV",
+          "[cli][pinned]") {
   struct Case {
     const char* name;
     std::string args;
