@@ -7,6 +7,7 @@ option(COOPDYN_BUILD_TESTS "Build the Catch2 test suite" ${COOPDYN_TOP_LEVEL})
 option(COOPDYN_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${COOPDYN_TOP_LEVEL})
 option(COOPDYN_BUILD_APPS "Build the coopdyn command line (needs the integrator)" ${COOPDYN_TOP_LEVEL})
 option(COOPDYN_BUILD_INTEGRATOR "Build the compiled SUNDIALS CVODE integrator if SUNDIALS is found" ON)
+option(COOPDYN_BUILD_PYTHON "Build the Python extension coopdyn._core (pip install . sets it)" OFF)
 option(COOPDYN_WERROR "Treat warnings as errors" OFF)
 option(COOPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -63,6 +64,10 @@ endif()
 
 if(COOPDYN_BUILD_APPS AND COOPDYN_HAVE_INTEGRATOR)
   add_subdirectory(apps)
+endif()
+
+if(COOPDYN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(COOPDYN_BUILD_TESTS)

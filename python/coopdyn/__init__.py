@@ -1,0 +1,69 @@
+"""coopdyn: closed-form dynamics of two differential-drive robots carrying a beam.
+
+The C++ library (Burghardt, Gierlak, Skwarek, *Modeling of dynamics of
+cooperating wheeled mobile robots*, JTAM 2021) bound with nanobind: the same
+headers, no math in Python. docs/model.md states the model and its equations.
+
+    import numpy as np, coopdyn
+    model = coopdyn.PaperModel(coopdyn.Parameters.defaults())
+    tau = model.inverse_dynamics(q, qN_dot, qN_ddot)   # (9,), (4,), (4,) -> (4,)
+    tau = model.inverse_dynamics(Q, V, A)              # (n, 9), (n, 4), (n, 4) -> (n, 4)
+
+Coordinates q = [x_M, y_M, phi, beta_1, alpha_11, alpha_21, beta_2, alpha_12,
+alpha_22]; wheel vectors are ordered [11, 21, 12, 22] (wheel i of robot j,
+wheel 1 the right one).
+"""
+
+from ._core import (
+    Allocation,
+    AllocationRule,
+    Error,
+    Formation,
+    IntegrationMethod,
+    IntegratorError,
+    IntegratorOptionError,
+    IntegratorOptions,
+    IntegratorStatistics,
+    PaperModel,
+    ParameterError,
+    Parameters,
+    PinnedForces,
+    PinnedForwardSolution,
+    PinnedModel,
+    SimulationResult,
+    Task,
+    TorqueFamily,
+    Trajectory,
+    TrajectoryError,
+    TrajectorySamples,
+    VelocityProfile,
+    simulate,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Allocation",
+    "AllocationRule",
+    "Error",
+    "Formation",
+    "IntegrationMethod",
+    "IntegratorError",
+    "IntegratorOptionError",
+    "IntegratorOptions",
+    "IntegratorStatistics",
+    "PaperModel",
+    "ParameterError",
+    "Parameters",
+    "PinnedForces",
+    "PinnedForwardSolution",
+    "PinnedModel",
+    "SimulationResult",
+    "Task",
+    "TorqueFamily",
+    "Trajectory",
+    "TrajectoryError",
+    "TrajectorySamples",
+    "VelocityProfile",
+    "simulate",
+]
