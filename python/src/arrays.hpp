@@ -126,7 +126,7 @@ struct type_caster<coopdyn::python::ArrayLike> {
     PyObject* converted = nullptr;
     try {
       object numpy = module_::import_("numpy");
-      converted = numpy.attr("ascontiguousarray")(src, arg("dtype") = numpy.attr("float64")).release().ptr();
+      converted = numpy.attr("asarray")(src, arg("dtype") = numpy.attr("float64"), arg("order") = "C").release().ptr();
     } catch (...) {
       PyErr_Clear();
       return false;

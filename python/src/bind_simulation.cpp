@@ -52,8 +52,16 @@ struct SimulationArrays {
 
 /// A Python callable's torques as a WheelVector (any array-like of 4 floats).
 WheelVector torqueResult(const nb::object& value) {
-  const auto w = nb::cast<std::array<double, 4>>(value);
-  return WheelVector(w[0], w[1], w[2], w[3]);
+  ArrayLike tau;
+  if (!nb::try_cast(value, tau)) {
+    throw nb::type_error(("torque: the callable returned " + nb::cast<std::string>(nb::repr(value.type())) +
+                          ", expected 4 floats")
+                             .c_str());
+  }
+  if (tau.array.ndim() != 1 || tau.array.shape(0) != kNumWheels) {
+    throw nb::value_error(("torque: the callable returned shape " + shapeString(tau.array) + ", expected (4,)").c_str());
+  }
+  return row<4>(tau.array, 0);
 }
 
 nb::ndarray<nb::numpy, double> vectorView(const WheelVector& v) {
