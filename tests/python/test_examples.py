@@ -1,0 +1,29 @@
+"""The README's Python quickstart and the examples in examples/python/ run."""
+
+import pathlib
+import re
+import runpy
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+
+def test_readme_python_quickstart_runs():
+    readme = (ROOT / "README.md").read_text()
+    found = re.search(r"<!-- python-quickstart -->\n```python\n(.*?)```\n<!-- /python-quickstart -->", readme,
+                      re.S)
+    assert found, "README.md has no <!-- python-quickstart --> block"
+    code = found.group(1)
+    assert len(code.strip().splitlines()) <= 5
+    exec(compile(code, "README.md (python-quickstart)", "exec"), {})
+
+
+@pytest.mark.parametrize("script", ["fig6.py", "compare_models.py"])
+def test_example_writes_its_figure(script, tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / (pathlib.Path(script).stem + ".png")
+    monkeypatch.setattr(sys, "argv", [script, "--out", str(out), "--rate", "20"])
+    runpy.run_path(str(ROOT / "examples/python" / script), run_name="__main__")
+    assert out.stat().st_size > 10000
