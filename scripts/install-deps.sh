@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages coopdyn needs, and only those that are missing.
 set -euo pipefail
 packages=(build-essential cmake ninja-build git libeigen3-dev libsundials-dev catch2 libbenchmark-dev
-          libcli11-dev python3-matplotlib python3-venv)
+          libcli11-dev python3-matplotlib python3-venv python3-dev)
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds coopdyn with -Wall -Wextra -Wpedantic -Werror and runs the whole test
 # suite, then builds and runs it again under AddressSanitizer and
-# UndefinedBehaviorSanitizer. `.ci/run` calls this script.
+# UndefinedBehaviorSanitizer, and builds the Python package into build/pyvenv-python
+# and runs its tests (tests/python). `.ci/run` calls this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -18,3 +19,17 @@ cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOOPDY
 cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE no_sanitize
+
+echo "== Python package (pip install ., pytest tests/python)"
+# The venv sees Debian's numpy and matplotlib; the build tools are pinned to the
+# versions the package is tested with. pytest's exit 5 ("no tests collected")
+# is not a failure; any other non-zero exit is.
+pyvenv=build/pyvenv-python
+[ -x "$pyvenv/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$pyvenv"
+"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check nanobind==3.1.0 scikit-build-core==1.2.0 \
+  pytest==9.2.0
+launcher=(); command -v ccache >/dev/null && launcher=(--config-settings=cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
+"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation "${launcher[@]}" .
+status=0
+"$pyvenv/bin/python" -m pytest -q tests/python || status=$?
+if [ "$status" -ne 0 ] && [ "$status" -ne 5 ]; then exit "$status"; fi
