@@ -17,6 +17,7 @@ wheel 1 the right one).
 from ._core import (
     Allocation,
     AllocationRule,
+    ComputedTorque,
     Error,
     Formation,
     IntegrationMethod,
@@ -31,13 +32,19 @@ from ._core import (
     PinnedForwardSolution,
     PinnedModel,
     SimulationResult,
+    SlotineLi,
     Task,
     TorqueFamily,
+    TrackingController,
+    TrackingOptions,
+    TrackingResult,
     Trajectory,
     TrajectoryError,
     TrajectorySamples,
     VelocityProfile,
+    mistuned_parameters,
     simulate,
+    simulate_tracking,
 )
 
 __version__ = "0.1.0"
@@ -45,6 +52,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Allocation",
     "AllocationRule",
+    "ComputedTorque",
     "Error",
     "Formation",
     "IntegrationMethod",
@@ -59,11 +67,17 @@ __all__ = [
     "PinnedForwardSolution",
     "PinnedModel",
     "SimulationResult",
+    "SlotineLi",
     "Task",
     "TorqueFamily",
+    "TrackingController",
+    "TrackingOptions",
+    "TrackingResult",
     "Trajectory",
     "TrajectoryError",
     "TrajectorySamples",
     "VelocityProfile",
+    "mistuned_parameters",
     "simulate",
+    "simulate_tracking",
 ]

@@ -10,5 +10,6 @@ void bindParameters(nanobind::module_& m);
 void bindModels(nanobind::module_& m);
 void bindTask(nanobind::module_& m);
 void bindSimulation(nanobind::module_& m);
+void bindControl(nanobind::module_& m);
 
 }  // namespace coopdyn::python

@@ -12,4 +12,5 @@ NB_MODULE(_core, m) {
   coopdyn::python::bindModels(m);
   coopdyn::python::bindTask(m);
   coopdyn::python::bindSimulation(m);
+  coopdyn::python::bindControl(m);
 }

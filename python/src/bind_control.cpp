@@ -1,0 +1,202 @@
+// Controllers (control/controllers.hpp) on one state or a batch, and the
+// closed-loop runs of simulation/tracking_simulation.hpp.
+
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
+
+#include <string>
+#include <type_traits>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "coopdyn/control/controllers.hpp"
+#include "coopdyn/simulation/tracking_simulation.hpp"
+
+namespace coopdyn::python {
+
+namespace nb = nanobind;
+
+namespace {
+
+/// The one place that maps the Python names of the tracking options to the
+/// fields of coopdyn::TrackingOptions (see forEachOption() in
+/// bind_simulation.cpp for the integrator's).
+template <typename F>
+void forEachTrackingOption(F&& f) {
+  f("controller", &TrackingOptions::controller, "which controller runs");
+  f("kp", &TrackingOptions::kp, "computed torque K_p (1/s^2), every wheel");
+  f("kd", &TrackingOptions::kd, "computed torque K_d (1/s)");
+  f("lambda_", &TrackingOptions::lambda, "Slotine-Li Lambda (1/s)");
+  f("kD", &TrackingOptions::kD, "Slotine-Li K_D (N m s/rad)");
+  f("gamma", &TrackingOptions::gamma, "adaptation gain (1/(J s)), scaled per parameter by theta^2");
+  f("parameter_error", &TrackingOptions::parameterError,
+    "every dynamic parameter of the controller's model off by this fraction (r, l1 stay right)");
+  f("beam_mass_estimate", &TrackingOptions::beamMassEstimate,
+    "the adaptive controller's initial m0 (kg); NaN keeps the mistuned m0");
+  f("angle_offset", &TrackingOptions::angleOffset, "q_N(0) - q_N_ref(0) on every wheel (rad)");
+  f("speed_offset", &TrackingOptions::speedOffset, "q_N_dot(0) - q_N_dot_ref(0) on every wheel (rad/s)");
+  f("rate", &TrackingOptions::rate, "output samples per second (Hz)");
+  f("controller_width", &TrackingOptions::controllerResistanceWidth,
+    "the controllers' rolling-resistance width (rad/s); NaN takes integrator.resistance_width");
+  f("integrator", &TrackingOptions::integrator, "CVODE options (default BDF at 1e-10)");
+}
+
+/// simulateTracking() as arrays.
+struct TrackingArrays {
+  nb::object t, q_ref, qN_dot_ref, q, qN_dot, tau, theta_hat, lyapunov, theta, gamma_diagonal;
+  IntegratorStatistics statistics;
+};
+
+WheelVector gains(const ArrayLike& g, const char* name) {
+  if (g.array.ndim() != 1 || g.array.shape(0) != kNumWheels) {
+    throw nb::value_error((std::string(name) + ": expected shape (4,), got " + shapeString(g.array)).c_str());
+  }
+  return row<4>(g.array, 0);
+}
+
+/// controller.torque() for one state or a batch: q, q_N_dot and the
+/// reference q_N_ref, q_N_ref_dot, q_N_ref_ddot.
+template <typename Controller>
+Out torques(const Controller& c, const ArrayLike& q, const ArrayLike& v, const ArrayLike& r, const ArrayLike& rd,
+            const ArrayLike& rdd) {
+  const Batch b = leadingBatch(q, "q", kNumCoordinates);
+  requireBatch(v, "qN_dot", kNumWheels, b, "q");
+  requireBatch(r, "qN_ref", kNumWheels, b, "q");
+  requireBatch(rd, "qN_ref_dot", kNumWheels, b, "q");
+  requireBatch(rdd, "qN_ref_ddot", kNumWheels, b, "q");
+  Output<double> out(b, {4});
+  forEach(b, [&](std::size_t i) {
+    const WheelReference ref{row<4>(r, i), row<4>(rd, i), row<4>(rdd, i)};
+    rowOut<4>(out.data, i) = c.torque(row<9>(q, i), row<4>(v, i), ref);
+  });
+  return out.array;
+}
+
+const char* const kTorqueDoc =
+    "Wheel torques (N m) at states q ((9,) or (n, 9)), q_N_dot for the reference wheel angles, "
+    "speeds and accelerations qN_ref, qN_ref_dot, qN_ref_ddot (each (4,) or (n, 4)).";
+
+}  // namespace
+
+void bindControl(nb::module_& m) {
+  m.def("mistuned_parameters", &mistunedParameters<double>, nb::arg("parameters"), nb::arg("fraction"),
+        "A controller's wrong model of p: every dynamic parameter scaled by 1 +- fraction, signs "
+        "alternating (r and l1 kept).");
+
+  nb::class_<ComputedTorque>(m, "ComputedTorque",
+                             "Computed-torque control: tau = M_N^ (q_N_ref_ddot - K_d e_dot - K_p e) + "
+                             "C_N^ q_N_dot + N^ f^ sign(q_N_dot), the model's eq. 4.4 at the commanded "
+                             "acceleration.")
+      .def(
+          "__init__",
+          [](ComputedTorque* self, const Parameters& model, const ArrayLike& kp, const ArrayLike& kd, double width) {
+            new (self) ComputedTorque(model, gains(kp, "kp"), gains(kd, "kd"), width);
+          },
+          nb::arg("model"), nb::arg("kp"), nb::arg("kd"), nb::arg("width") = 0.0,
+          "model: the controller's parameters (validated); kp (4, 1/s^2), kd (4, 1/s) > 0.")
+      .def("torque", &torques<ComputedTorque>, nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ref"),
+           nb::arg("qN_ref_dot"), nb::arg("qN_ref_ddot"), kTorqueDoc)
+      .def_prop_ro("model", &ComputedTorque::model, "the controller's (possibly wrong) parameters");
+
+  nb::class_<SlotineLi>(m, "SlotineLi",
+                        "Slotine-Li control with a fixed model: tau = M_N^ q_Nr_ddot + C_N^ q_Nr_dot + "
+                        "N^ f^ sign(q_N_dot) - K_D s, s = e_dot + Lambda e.")
+      .def(
+          "__init__",
+          [](SlotineLi* self, const Parameters& model, const ArrayLike& lambda, const ArrayLike& kD, double width) {
+            new (self) SlotineLi(model, gains(lambda, "lambda_"), gains(kD, "kD"), width);
+          },
+          nb::arg("model"), nb::arg("lambda_"), nb::arg("kD"), nb::arg("width") = 0.0,
+          "model: the controller's parameters (validated); lambda_ (4, 1/s), kD (4, N m s/rad) > 0.")
+      .def("torque", &torques<SlotineLi>, nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ref"),
+           nb::arg("qN_ref_dot"), nb::arg("qN_ref_ddot"), kTorqueDoc)
+      .def_prop_ro("model", &SlotineLi::model, "the controller's (possibly wrong) parameters");
+
+  nb::enum_<TrackingController>(m, "TrackingController", "The three tracking controllers of simulate_tracking().")
+      .value("COMPUTED_TORQUE", TrackingController::kComputedTorque)
+      .value("SLOTINE_LI", TrackingController::kSlotineLi)
+      .value("ADAPTIVE_SLOTINE_LI", TrackingController::kAdaptiveSlotineLi);
+
+  auto options = nb::class_<TrackingOptions>(
+      m, "TrackingOptions",
+      "A closed-loop run's controller, gains, model error, start offsets and CVODE options; the defaults are "
+      "the documented experiment (README, 'coopdyn track').");
+  options.def(
+      "__init__",
+      [](TrackingOptions* self, const nb::kwargs& kwargs) {
+        TrackingOptions* o = new (self) TrackingOptions();
+        std::size_t used = 0;
+        forEachTrackingOption([&](const char* name, auto member, const char*) {
+          using Field = std::remove_reference_t<decltype(o->*member)>;
+          if (kwargs.contains(name)) {
+            o->*member = nb::cast<Field>(kwargs[name]);
+            ++used;
+          }
+        });
+        if (used != kwargs.size()) {
+          for (auto [key, value] : kwargs) {
+            bool known = false;
+            forEachTrackingOption(
+                [&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
+            if (!known) {
+              throw nb::type_error(
+                  ("TrackingOptions: unknown option '" + nb::cast<std::string>(nb::str(key)) + "'").c_str());
+            }
+          }
+        }
+      },
+      "Every option by keyword; those not given keep their defaults.");
+  forEachTrackingOption([&](const char* name, auto member, const char* doc) { options.def_rw(name, member, doc); });
+  options.def("validate", &TrackingOptions::validate, "coopdyn.Error naming the first option out of range.");
+
+  nb::class_<TrackingArrays>(m, "TrackingResult", "A closed-loop run: one row per output sample.")
+      .def_ro("t", &TrackingArrays::t, "(n,) (s)")
+      .def_ro("q_ref", &TrackingArrays::q_ref, "reference q (n, 9)")
+      .def_ro("qN_dot_ref", &TrackingArrays::qN_dot_ref, "reference wheel speeds (n, 4)")
+      .def_ro("q", &TrackingArrays::q, "the run's q (n, 9)")
+      .def_ro("qN_dot", &TrackingArrays::qN_dot, "the run's wheel speeds (n, 4)")
+      .def_ro("tau", &TrackingArrays::tau, "the controller's torques (n, 4) (N m)")
+      .def_ro("theta_hat", &TrackingArrays::theta_hat, "the adaptive estimate, or theta of a fixed model (n, 10)")
+      .def_ro("lyapunov", &TrackingArrays::lyapunov, "V (n,) (J)")
+      .def_ro("theta", &TrackingArrays::theta, "the plant's true theta (10,)")
+      .def_ro("gamma_diagonal", &TrackingArrays::gamma_diagonal, "Gamma's diagonal (10,), zeros but for adaptive")
+      .def_ro("statistics", &TrackingArrays::statistics);
+
+  m.def(
+      "simulate_tracking",
+      [](const Parameters& p, const Task& task, const TrackingOptions& o) {
+        TrackingResult r;
+        {
+          nb::gil_scoped_release release;
+          r = simulateTracking(p, task, o);
+        }
+        const Batch b{r.samples.size(), false};
+        Output<double> t(b, {}), qr(b, {9}), vr(b, {4}), q(b, {9}), v(b, {4}), tau(b, {4}),
+            theta_hat(b, {kNumDynamicParameters}), V(b, {});
+        for (std::size_t i = 0; i < b.n; ++i) {
+          const TrackingSample& s = r.samples[i];
+          t.data[i] = s.t;
+          rowOut<9>(qr.data, i) = s.qRef;
+          rowOut<4>(vr.data, i) = s.qNDotRef;
+          rowOut<9>(q.data, i) = s.q;
+          rowOut<4>(v.data, i) = s.qNDot;
+          rowOut<4>(tau.data, i) = s.tau;
+          rowOut<kNumDynamicParameters>(theta_hat.data, i) = s.thetaHat;
+          V.data[i] = s.lyapunov;
+        }
+        Output<double> theta(Batch{}, {kNumDynamicParameters}), gamma(Batch{}, {kNumDynamicParameters});
+        rowOut<kNumDynamicParameters>(theta.data, 0) = r.theta;
+        rowOut<kNumDynamicParameters>(gamma.data, 0) = r.gammaDiagonal;
+        const auto c = [](Output<double>& x) { return nb::cast(x.array); };
+        return TrackingArrays{c(t),         c(qr), c(vr),       c(q),     c(v), c(tau), c(theta_hat),
+                              c(V),         c(theta), c(gamma), r.statistics};
+      },
+      nb::arg("parameters"), nb::arg("task"), nb::arg("options") = TrackingOptions{},
+      "Runs a tracking controller against the simulated formation along the task's reference wheel "
+      "motion from an offset start and with a wrong model (simulation/tracking_simulation.hpp), in C++ "
+      "with the GIL released. Raises ParameterError, TrajectoryError, coopdyn.Error (options), "
+      "IntegratorError.");
+}
+
+}  // namespace coopdyn::python
