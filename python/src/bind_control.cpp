@@ -49,10 +49,10 @@ struct TrackingArrays {
 };
 
 WheelVector gains(const ArrayLike& g, const char* name) {
-  if (g.array.ndim() != 1 || g.array.shape(0) != kNumWheels) {
-    throw nb::value_error((std::string(name) + ": expected shape (4,), got " + shapeString(g.array)).c_str());
+  if (g.ndim() != 1 || g.shape(0) != kNumWheels) {
+    throw nb::value_error((std::string(name) + ": expected shape (4,), got " + shapeString(g)).c_str());
   }
-  return row<4>(g.array, 0);
+  return row<4>(g, 0);
 }
 
 /// controller.torque() for one state or a batch: q, q_N_dot and the

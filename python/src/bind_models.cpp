@@ -217,7 +217,7 @@ void bindPaperModel(nb::module_& m) {
           "N f sign(q_N_dot) (eq. 4.3, 4.4), the Slotine-Li form. (4, 10) or (n, 4, 10).")
       .def(
           "dynamic_parameters",
-          [](const M& s) {
+          [](const M& s) -> Out {
             Output<double> out(Batch{}, {kNumDynamicParameters});
             Eigen::Map<DynamicParameters>(out.data) = dynamicParameters(s.p);
             return out.array;

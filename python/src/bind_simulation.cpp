@@ -53,18 +53,18 @@ struct SimulationArrays {
 /// A Python callable's torques as a WheelVector (any array-like of 4 floats).
 WheelVector torqueResult(const nb::object& value) {
   ArrayLike tau;
-  if (!nb::try_cast(value, tau)) {
+  if (!tau.acquireOrConvert(value.ptr())) {
     throw nb::type_error(("torque: the callable returned " + nb::cast<std::string>(nb::repr(value.type())) +
                           ", expected 4 floats")
                              .c_str());
   }
-  if (tau.array.ndim() != 1 || tau.array.shape(0) != kNumWheels) {
-    throw nb::value_error(("torque: the callable returned shape " + shapeString(tau.array) + ", expected (4,)").c_str());
+  if (tau.ndim() != 1 || tau.shape(0) != kNumWheels) {
+    throw nb::value_error(("torque: the callable returned shape " + shapeString(tau) + ", expected (4,)").c_str());
   }
-  return row<4>(tau.array, 0);
+  return row<4>(tau, 0);
 }
 
-nb::ndarray<nb::numpy, double> vectorView(const WheelVector& v) {
+nb::object vectorView(const WheelVector& v) {
   Output<double> out(Batch{}, {4});
   rowOut<4>(out.data, 0) = v;
   return out.array;

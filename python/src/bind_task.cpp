@@ -72,7 +72,7 @@ void bindTask(nb::module_& m) {
             const Batch b = timeBatch(t, "t");
             Output<double> value(b, {}), rate(b, {}), accel(b, {});
             forEach(b, [&](std::size_t i) {
-              const ProfileSample s = p.evaluate(t.array.data()[i]);
+              const ProfileSample s = p.evaluate(t.data()[i]);
               value.data[i] = s.value;
               rate.data[i] = s.rate;
               accel.data[i] = s.accel;
@@ -151,7 +151,7 @@ void bindTask(nb::module_& m) {
                 q_dot(b, {9}), qN_dot(b, {4}), qN_ddot(b, {4}), nu(b, {4}), nu_dot(b, {4}), delta(b, {}),
                 tau(b, {4}), lambda(b, {5}), energy(b, {}), power(b, {}), rigid(b, {5});
             forEach(b, [&](std::size_t i) {
-              const TrajectoryPoint s = tr.evaluate(t.array.data()[i]);
+              const TrajectoryPoint s = tr.evaluate(t.data()[i]);
               T.data[i] = s.state.t;
               x.data[i] = s.state.path.x;
               y.data[i] = s.state.path.y;
@@ -180,16 +180,16 @@ void bindTask(nb::module_& m) {
           nb::arg("t"), "Everything along the trajectory at times t ((n,) or a float, s), as TrajectorySamples.")
       .def(
           "torques",
-          [](const Trajectory& tr, const ArrayLike& t) {
+          [](const Trajectory& tr, const ArrayLike& t) -> Out {
             const Batch b = timeBatch(t, "t");
             Output<double> tau(b, {4});
-            forEach(b, [&](std::size_t i) { rowOut<4>(tau.data, i) = tr.torques(t.array.data()[i]); });
+            forEach(b, [&](std::size_t i) { rowOut<4>(tau.data, i) = tr.torques(t.data()[i]); });
             return tau.array;
           },
           nb::arg("t"), "Wheel torques M_ij (N m) at times t: (4,) for a float, (n, 4) for (n,).")
       .def(
           "sample_times",
-          [](const Trajectory& tr, double rate) {
+          [](const Trajectory& tr, double rate) -> Out {
             const long n = tr.sampleCount(rate);
             Output<double> t(Batch{static_cast<std::size_t>(n), false}, {});
             for (long k = 0; k < n; ++k) t.data[k] = static_cast<double>(k) / rate;

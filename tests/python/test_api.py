@@ -162,3 +162,23 @@ def test_package_ships_stubs_and_py_typed():
     for name in coopdyn.__all__:
         assert f"class {name}" in stub or f"def {name}(" in stub or f"{name}: type" in stub or name in stub, name
     assert "def inverse_dynamics(self, q: numpy.typing.ArrayLike" in stub
+
+
+def test_read_only_big_endian_and_sliced_inputs():
+    model = coopdyn.PaperModel(coopdyn.Parameters.defaults())
+    q, v, a = np.zeros(9), np.full(4, 4.0), np.array([1.0, 0.5, 1.0, 0.5])
+    expected = model.inverse_dynamics(q, v, a)
+    frozen = q.copy()
+    frozen.setflags(write=False)
+    np.testing.assert_array_equal(model.inverse_dynamics(frozen, v, a), expected)
+    np.testing.assert_array_equal(model.inverse_dynamics(q.astype(">f8"), v, a), expected)
+    wide = np.zeros((4, 18))
+    np.testing.assert_array_equal(model.M_N(wide[:, ::2]), np.tile(model.M_N(q), (4, 1, 1)))
+
+
+def test_torque_callable_must_return_four_floats():
+    p = coopdyn.Parameters.defaults()
+    with pytest.raises(ValueError, match=r"^torque: the callable returned shape \(3,\), expected \(4,\)$"):
+        coopdyn.simulate(p, lambda t, q, w: [0.0] * 3, np.linspace(0, 1, 3), np.zeros(9), np.ones(4))
+    with pytest.raises(TypeError, match="torque: the callable returned"):
+        coopdyn.simulate(p, lambda t, q, w: "no", np.linspace(0, 1, 3), np.zeros(9), np.ones(4))
