@@ -8,7 +8,8 @@ Measures, for the paper's inverse dynamics (eq. 4.4):
      cheapest bound call (a read-only property), so the binding's overhead can be read off;
   2. a batch of n states in one call (numpy (n, 9), (n, 4), (n, 4) in, (n, 4) out);
   3. the same loop in C++ (bench/bench_python_loop.cpp, compiled here with -O3 -DNDEBUG
-     as the library's Release build is);
+     as the library's Release build is), over the same n states (memory-bound at 1e6:
+     17 doubles in and 4 out per state) and over 1000 states that stay in the cache;
   4. the numpy formulation written from docs/model.md's closed forms
      (bench/numpy_reference.py), vectorised over the n states.
 Each figure is the best of --repeats runs (the least disturbed by other load).
@@ -71,6 +72,10 @@ def main():
     from_lists = best(lambda: model.inverse_dynamics(ql, vl, al), 5000, args.repeats)
     batched = best(lambda: model.inverse_dynamics(Q, V, A), 1, args.repeats)
     cpp = cpp_loop(args.n, args.repeats)
+    k = 1000  # a batch that stays in the cache, as a sampling-based MPC's would
+    Qk, Vk, Ak = Q[:k].copy(), V[:k].copy(), A[:k].copy()
+    small = best(lambda: model.inverse_dynamics(Qk, Vk, Ak), 200, args.repeats) / k
+    cpp_small = cpp_loop(k, 20000)
     m = min(args.n, 200_000)  # numpy's temporaries for 1e6 states would be 10 arrays of 128 MB
     vectorised = best(lambda: numpy_reference.inverse_dynamics(p, Q[:m], V[:m], A[:m]), 1, args.repeats) / m
     looped_n = 20000
@@ -78,6 +83,7 @@ def main():
                   args.repeats) / looped_n
 
     per_state = batched / args.n
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs; numpy {np.__version__}")
     print(f"one call, one state (numpy in/out):      {single * 1e9:8.0f} ns")
     print(f"one call, one state (lists in):          {from_lists * 1e9:8.0f} ns")
     print(f"cheapest bound call (property read):     {trivial * 1e9:8.0f} ns")
@@ -86,6 +92,9 @@ def main():
           f" = {1 / per_state / 1e6:5.1f} M states/s")
     print(f"C++ loop, per state:                     {cpp * 1e9:8.1f} ns = {1 / cpp / 1e6:5.1f} M states/s"
           f"  (batched : C++ = {per_state / cpp:.2f})")
+    print(f"batched, {k} states in one call, per state: {small * 1e9:6.1f} ns = {1 / small / 1e6:5.1f} M states/s")
+    print(f"C++ loop over {k} states, per state:     {cpp_small * 1e9:6.1f} ns = {1 / cpp_small / 1e6:5.1f} M states/s"
+          f"  (batched : C++ = {small / cpp_small:.2f})")
     print(f"numpy closed forms, per state ({m}):  {vectorised * 1e9:8.1f} ns = {1 / vectorised / 1e6:5.2f} M states/s"
           f"  (numpy : batched = {vectorised / per_state:.1f})")
 

@@ -59,7 +59,8 @@ class ArrayLike {
       return false;
     }
     const char* f = view_.format ? view_.format : "B";
-    const bool isDouble = (f[0] == 'd' && f[1] == 0) || ((f[0] == '<' || f[0] == '=' || f[0] == '@') && f[1] == 'd' && f[2] == 0);
+    const bool isDouble = (f[0] == 'd' && f[1] == 0) ||
+                          ((f[0] == '<' || f[0] == '=' || f[0] == '@') && f[1] == 'd' && f[2] == 0);
     if (view_.itemsize != static_cast<Py_ssize_t>(sizeof(double)) || !isDouble) {
       PyBuffer_Release(&view_);
       return false;
@@ -131,15 +132,16 @@ inline Batch leadingBatch(const In& a, const char* name, std::size_t width) {
 }
 
 /// Checks that `name` has the shape of batch b: (width,) or (b.n, width).
-inline void requireBatch(const In& a, const char* name, std::size_t width, const Batch& b, const char* leading) {
+inline void requireBatch(const In& a, const char* name, std::size_t width, const Batch& b,
+                         const char* leading) {
   const bool ok = b.single ? (a.ndim() == 1 && a.shape(0) == width)
                            : (a.ndim() == 2 && a.shape(0) == b.n && a.shape(1) == width);
   if (ok) return;
   const std::string expected = b.single ? "(" + std::to_string(width) + ",)"
                                         : "(" + std::to_string(b.n) + ", " + std::to_string(width) + ")";
-  throw nb::value_error((std::string(name) + ": expected shape " + expected + " like " + leading + ", got " +
-                         shapeString(a))
-                            .c_str());
+  throw nb::value_error(
+      (std::string(name) + ": expected shape " + expected + " like " + leading + ", got " + shapeString(a))
+          .c_str());
 }
 
 /// A fresh numpy array of shape (n,) + tail, or tail for a single state,
@@ -158,10 +160,11 @@ struct Output {
     if (!b.single) PyTuple_SET_ITEM(shape.ptr(), k++, PyLong_FromSize_t(b.n));
     for (std::size_t d : tail) PyTuple_SET_ITEM(shape.ptr(), k++, PyLong_FromSize_t(d));
     array = nb::steal(std::is_same_v<T, bool> ? PyObject_CallFunction(empty, "Os", shape.ptr(), "?")
-                                               : PyObject_CallOneArg(empty, shape.ptr()));
+                                              : PyObject_CallOneArg(empty, shape.ptr()));
     if (!array.is_valid()) throw nb::python_error();
     Py_buffer view;
-    if (PyObject_GetBuffer(array.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) != 0) throw nb::python_error();
+    if (PyObject_GetBuffer(array.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) != 0)
+      throw nb::python_error();
     data = static_cast<T*>(view.buf);
     PyBuffer_Release(&view);  // the array is not handed out before the loop ends
   }
@@ -173,8 +176,8 @@ Eigen::Map<const Eigen::Matrix<double, N, 1>> row(const In& a, std::size_t i) {
   return Eigen::Map<const Eigen::Matrix<double, N, 1>>(a.data() + N * i);
 }
 template <int Rows, int Cols = 1>
-Eigen::Map<Eigen::Matrix<double, Rows, Cols, Cols == 1 ? Eigen::ColMajor : Eigen::RowMajor>> rowOut(double* data,
-                                                                                                  std::size_t i) {
+Eigen::Map<Eigen::Matrix<double, Rows, Cols, Cols == 1 ? Eigen::ColMajor : Eigen::RowMajor>> rowOut(
+    double* data, std::size_t i) {
   return Eigen::Map<Eigen::Matrix<double, Rows, Cols, Cols == 1 ? Eigen::ColMajor : Eigen::RowMajor>>(
       data + Rows * Cols * i);
 }

@@ -58,8 +58,8 @@ WheelVector gains(const ArrayLike& g, const char* name) {
 /// controller.torque() for one state or a batch: q, q_N_dot and the
 /// reference q_N_ref, q_N_ref_dot, q_N_ref_ddot.
 template <typename Controller>
-Out torques(const Controller& c, const ArrayLike& q, const ArrayLike& v, const ArrayLike& r, const ArrayLike& rd,
-            const ArrayLike& rdd) {
+Out torques(const Controller& c, const ArrayLike& q, const ArrayLike& v, const ArrayLike& r,
+            const ArrayLike& rd, const ArrayLike& rdd) {
   const Batch b = leadingBatch(q, "q", kNumCoordinates);
   requireBatch(v, "qN_dot", kNumWheels, b, "q");
   requireBatch(r, "qN_ref", kNumWheels, b, "q");
@@ -90,9 +90,8 @@ void bindControl(nb::module_& m) {
                              "acceleration.")
       .def(
           "__init__",
-          [](ComputedTorque* self, const Parameters& model, const ArrayLike& kp, const ArrayLike& kd, double width) {
-            new (self) ComputedTorque(model, gains(kp, "kp"), gains(kd, "kd"), width);
-          },
+          [](ComputedTorque* self, const Parameters& model, const ArrayLike& kp, const ArrayLike& kd,
+             double width) { new (self) ComputedTorque(model, gains(kp, "kp"), gains(kd, "kd"), width); },
           nb::arg("model"), nb::arg("kp"), nb::arg("kd"), nb::arg("width") = 0.0,
           "model: the controller's parameters (validated); kp (4, 1/s^2), kd (4, 1/s) > 0.")
       .def("torque", &torques<ComputedTorque>, nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ref"),
@@ -104,16 +103,16 @@ void bindControl(nb::module_& m) {
                         "N^ f^ sign(q_N_dot) - K_D s, s = e_dot + Lambda e.")
       .def(
           "__init__",
-          [](SlotineLi* self, const Parameters& model, const ArrayLike& lambda, const ArrayLike& kD, double width) {
-            new (self) SlotineLi(model, gains(lambda, "lambda_"), gains(kD, "kD"), width);
-          },
+          [](SlotineLi* self, const Parameters& model, const ArrayLike& lambda, const ArrayLike& kD,
+             double width) { new (self) SlotineLi(model, gains(lambda, "lambda_"), gains(kD, "kD"), width); },
           nb::arg("model"), nb::arg("lambda_"), nb::arg("kD"), nb::arg("width") = 0.0,
           "model: the controller's parameters (validated); lambda_ (4, 1/s), kD (4, N m s/rad) > 0.")
       .def("torque", &torques<SlotineLi>, nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ref"),
            nb::arg("qN_ref_dot"), nb::arg("qN_ref_ddot"), kTorqueDoc)
       .def_prop_ro("model", &SlotineLi::model, "the controller's (possibly wrong) parameters");
 
-  nb::enum_<TrackingController>(m, "TrackingController", "The three tracking controllers of simulate_tracking().")
+  nb::enum_<TrackingController>(m, "TrackingController",
+                                "The three tracking controllers of simulate_tracking().")
       .value("COMPUTED_TORQUE", TrackingController::kComputedTorque)
       .value("SLOTINE_LI", TrackingController::kSlotineLi)
       .value("ADAPTIVE_SLOTINE_LI", TrackingController::kAdaptiveSlotineLi);
@@ -147,7 +146,8 @@ void bindControl(nb::module_& m) {
         }
       },
       "Every option by keyword; those not given keep their defaults.");
-  forEachTrackingOption([&](const char* name, auto member, const char* doc) { options.def_rw(name, member, doc); });
+  forEachTrackingOption(
+      [&](const char* name, auto member, const char* doc) { options.def_rw(name, member, doc); });
   options.def("validate", &TrackingOptions::validate, "coopdyn.Error naming the first option out of range.");
 
   nb::class_<TrackingArrays>(m, "TrackingResult", "A closed-loop run: one row per output sample.")
@@ -157,10 +157,12 @@ void bindControl(nb::module_& m) {
       .def_ro("q", &TrackingArrays::q, "the run's q (n, 9)")
       .def_ro("qN_dot", &TrackingArrays::qN_dot, "the run's wheel speeds (n, 4)")
       .def_ro("tau", &TrackingArrays::tau, "the controller's torques (n, 4) (N m)")
-      .def_ro("theta_hat", &TrackingArrays::theta_hat, "the adaptive estimate, or theta of a fixed model (n, 10)")
+      .def_ro("theta_hat", &TrackingArrays::theta_hat,
+              "the adaptive estimate, or theta of a fixed model (n, 10)")
       .def_ro("lyapunov", &TrackingArrays::lyapunov, "V (n,) (J)")
       .def_ro("theta", &TrackingArrays::theta, "the plant's true theta (10,)")
-      .def_ro("gamma_diagonal", &TrackingArrays::gamma_diagonal, "Gamma's diagonal (10,), zeros but for adaptive")
+      .def_ro("gamma_diagonal", &TrackingArrays::gamma_diagonal,
+              "Gamma's diagonal (10,), zeros but for adaptive")
       .def_ro("statistics", &TrackingArrays::statistics);
 
   m.def(
@@ -189,8 +191,8 @@ void bindControl(nb::module_& m) {
         rowOut<kNumDynamicParameters>(theta.data, 0) = r.theta;
         rowOut<kNumDynamicParameters>(gamma.data, 0) = r.gammaDiagonal;
         const auto c = [](Output<double>& x) { return nb::cast(x.array); };
-        return TrackingArrays{c(t),         c(qr), c(vr),       c(q),     c(v), c(tau), c(theta_hat),
-                              c(V),         c(theta), c(gamma), r.statistics};
+        return TrackingArrays{c(t),         c(qr), c(vr),    c(q),     c(v),        c(tau),
+                              c(theta_hat), c(V),  c(theta), c(gamma), r.statistics};
       },
       nb::arg("parameters"), nb::arg("task"), nb::arg("options") = TrackingOptions{},
       "Runs a tracking controller against the simulated formation along the task's reference wheel "

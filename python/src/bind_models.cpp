@@ -94,8 +94,9 @@ struct ForwardSolutionArrays {
   nb::object qN_ddot, internal_force, perpendicular;
 };
 
-const char* const kDocQ = "q: generalised coordinates, (9,) or (n, 9): [x_M, y_M, phi, beta_1, alpha_11, "
-                          "alpha_21, beta_2, alpha_12, alpha_22] (m, rad)";
+const char* const kDocQ =
+    "q: generalised coordinates, (9,) or (n, 9): [x_M, y_M, phi, beta_1, alpha_11, "
+    "alpha_21, beta_2, alpha_12, alpha_22] (m, rad)";
 
 void bindPaperModel(nb::module_& m) {
   using M = PaperModel;
@@ -108,23 +109,33 @@ void bindPaperModel(nb::module_& m) {
            "Validates the parameters (ParameterError) and keeps a copy.\n\n"
            "width: rolling-resistance regularisation (rad/s) used by inverse and forward dynamics "
            "and the regressor: sign(w) ~ tanh(w / width); 0, the default, is the exact sign.")
-      .def_prop_ro("parameters", [](const M& s) { return s.p; }, "a copy of the (validated) parameters")
+      .def_prop_ro(
+          "parameters", [](const M& s) { return s.p; }, "a copy of the (validated) parameters")
       .def_ro("width", &M::width, "rolling-resistance regularisation (rad/s), 0 = exact sign")
       .def(
           "kinematic_matrix",
-          [](const M& s, const ArrayLike& q) { return map<9, 4>(q, {}, [&](std::size_t i) { return kinematicMatrix(s.p, row<9>(q, i)); }); },
+          [](const M& s, const ArrayLike& q) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return map<9, 4>(q, {}, [&](std::size_t i) { return kinematicMatrix(p, row<9>(q, i)); });
+          },
           nb::arg("q"), "D(q), eq. 2.4: q_dot = D(q) q_N_dot. (9, 4) or (n, 9, 4).")
       .def(
           "generalized_velocity",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            return map<9, 1>(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return generalizedVelocity(s.p, row<9>(q, i), row<4>(v, i)); });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return map<9, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
+              return generalizedVelocity(p, row<9>(q, i), row<4>(v, i));
+            });
           },
           nb::arg("q"), nb::arg("qN_dot"), "q_dot = D(q) q_N_dot, eq. 2.3. (9,) or (n, 9).")
       .def(
           "M_N",
           [](const M& s, const ArrayLike& q) {
-            return map<4, 4>(q, {}, [&](std::size_t i) { return projectedMassMatrix(s.p, row<9>(q, i)); });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return map<4, 4>(q, {}, [&](std::size_t i) { return projectedMassMatrix(p, row<9>(q, i)); });
           },
           nb::arg("q"),
           "M_N(q) = D^T M D, eq. 4.3, in closed form: the mass matrix in the wheel angles "
@@ -132,8 +143,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "C_N",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 4>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return projectedCoriolisMatrix(s.p, row<9>(q, i), row<4>(v, i));
+              return projectedCoriolisMatrix(p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -142,15 +155,20 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "bias",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return projectedBias(s.p, row<9>(q, i), row<4>(v, i)); });
+                             [&](std::size_t i) { return projectedBias(p, row<9>(q, i), row<4>(v, i)); });
           },
-          nb::arg("q"), nb::arg("qN_dot"), "The bias C_N(q, q_N_dot) q_N_dot of eq. 4.4 (N m). (4,) or (n, 4).")
+          nb::arg("q"), nb::arg("qN_dot"),
+          "The bias C_N(q, q_N_dot) q_N_dot of eq. 4.4 (N m). (4,) or (n, 4).")
       .def(
           "inverse_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return inverseDynamics(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), s.width);
+              return inverseDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -159,8 +177,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "forward_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}, {tau, "tau"}}, [&](std::size_t i) {
-              return forwardDynamics(s.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width);
+              return forwardDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("tau"),
@@ -169,8 +189,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "constraint_forces",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<5, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return constraintForces(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+              return constraintForces(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -179,16 +201,21 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "kinetic_energy",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            return mapScalar(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return projectedKineticEnergy(s.p, row<9>(q, i), row<4>(v, i)); });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
+              return projectedKineticEnergy(p, row<9>(q, i), row<4>(v, i));
+            });
           },
           nb::arg("q"), nb::arg("qN_dot"),
           "E = q_N_dot^T M_N q_N_dot / 2 (J), eq. 3.8 on the constraints. A float or (n,).")
       .def(
           "kinetic_energy_rate",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return mapScalar(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return kineticEnergyRate(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+              return kineticEnergyRate(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -196,8 +223,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "regressor",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, kNumDynamicParameters>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return regressor(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), s.width);
+              return regressor(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -206,11 +235,13 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "reference_regressor",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& vr, const ArrayLike& ar) {
-            return map<4, kNumDynamicParameters>(q, {{v, "qN_dot"}, {vr, "qNr_dot"}, {ar, "qNr_ddot"}},
-                                                 [&](std::size_t i) {
-                                                   return referenceRegressor(s.p, row<9>(q, i), row<4>(v, i),
-                                                                             row<4>(vr, i), row<4>(ar, i), s.width);
-                                                 });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return map<4, kNumDynamicParameters>(
+                q, {{v, "qN_dot"}, {vr, "qNr_dot"}, {ar, "qNr_ddot"}}, [&](std::size_t i) {
+                  return referenceRegressor(p, row<9>(q, i), row<4>(v, i), row<4>(vr, i), row<4>(ar, i),
+                                            width);
+                });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qNr_dot"), nb::arg("qNr_ddot"),
           "Y(q, q_N_dot, q_Nr_dot, q_Nr_ddot) theta = M_N q_Nr_ddot + C_N(q, q_N_dot) q_Nr_dot + "
@@ -254,26 +285,33 @@ void bindPinnedModel(nb::module_& m) {
   nb::class_<TorqueFamilyArrays>(m, "TorqueFamily",
                                  "The torques of a pinned-beam motion for every internal force s: "
                                  "tau(s) = zero_internal + s * per_newton.")
-      .def_ro("zero_internal", &TorqueFamilyArrays::zero_internal, "tau(0) (N m), resistance included; (4,) or (n, 4)")
+      .def_ro("zero_internal", &TorqueFamilyArrays::zero_internal,
+              "tau(0) (N m), resistance included; (4,) or (n, 4)")
       .def_ro("per_newton", &TorqueFamilyArrays::per_newton,
               "w = (r/2)(cos gamma_1, cos gamma_1, -cos gamma_2, -cos gamma_2) (N m per N); (4,) or (n, 4)")
-      .def_ro("perpendicular", &TorqueFamilyArrays::perpendicular, "on the perpendicular set (w = 0); bool or (n,)");
+      .def_ro("perpendicular", &TorqueFamilyArrays::perpendicular,
+              "on the perpendicular set (w = 0); bool or (n,)");
 
   nb::class_<ForcesArrays>(m, "PinnedForces",
                            "The forces of a pinned-beam motion at one internal force (pinned/forces.hpp); "
                            "one row per state for a batch.")
       .def_ro("F1", &ForcesArrays::F1, "force of robot 1 on the beam at A_1 (N, world frame); (2,) or (n, 2)")
       .def_ro("F2", &ForcesArrays::F2, "force of robot 2 on the beam at A_2 (N, world frame); (2,) or (n, 2)")
-      .def_ro("internal_force", &ForcesArrays::internal_force, "s = (F_1 - F_2) . e(phi) / 2 (N, tension positive)")
-      .def_ro("Fx", &ForcesArrays::Fx, "ground force on each wheel along its robot's heading (N); (4,) or (n, 4)")
+      .def_ro("internal_force", &ForcesArrays::internal_force,
+              "s = (F_1 - F_2) . e(phi) / 2 (N, tension positive)")
+      .def_ro("Fx", &ForcesArrays::Fx,
+              "ground force on each wheel along its robot's heading (N); (4,) or (n, 4)")
       .def_ro("Fy", &ForcesArrays::Fy, "lateral ground force on robot j along n(beta_j) (N); (2,) or (n, 2)")
-      .def_ro("mu", &ForcesArrays::mu, "friction demand |(Fx_ij, Fy_ij)| / N_ij of each wheel; (4,) or (n, 4)");
+      .def_ro("mu", &ForcesArrays::mu,
+              "friction demand |(Fx_ij, Fy_ij)| / N_ij of each wheel; (4,) or (n, 4)");
 
-  nb::class_<ForwardSolutionArrays>(m, "PinnedForwardSolution",
-                                    "Wheel accelerations of the pinned beam and the internal force that produces them.")
+  nb::class_<ForwardSolutionArrays>(
+      m, "PinnedForwardSolution",
+      "Wheel accelerations of the pinned beam and the internal force that produces them.")
       .def_ro("qN_ddot", &ForwardSolutionArrays::qN_ddot, "wheel accelerations (rad/s^2); (4,) or (n, 4)")
       .def_ro("internal_force", &ForwardSolutionArrays::internal_force, "s (N); 0 on the perpendicular set")
-      .def_ro("perpendicular", &ForwardSolutionArrays::perpendicular, "the state is on the perpendicular set");
+      .def_ro("perpendicular", &ForwardSolutionArrays::perpendicular,
+              "the state is on the perpendicular set");
 
   using M = PinnedModel;
   nb::class_<M>(m, "PinnedModel",
@@ -283,13 +321,17 @@ void bindPinnedModel(nb::module_& m) {
                 "acceleration_residual zero). One state or a batch, like PaperModel.")
       .def(nb::init<const Parameters&, double>(), nb::arg("parameters"), nb::arg("width") = 0.0,
            "Validates the parameters (ParameterError) and keeps a copy; width as for PaperModel.")
-      .def_prop_ro("parameters", [](const M& s) { return s.p; }, "a copy of the (validated) parameters")
+      .def_prop_ro(
+          "parameters", [](const M& s) { return s.p; }, "a copy of the (validated) parameters")
       .def_ro("width", &M::width, "rolling-resistance regularisation (rad/s), 0 = exact sign")
       .def(
           "speed_residual",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            return mapScalar(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return pinned::speedResidual(s.p, row<9>(q, i), row<4>(v, i)); });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
+              return pinned::speedResidual(p, row<9>(q, i), row<4>(v, i));
+            });
           },
           nb::arg("q"), nb::arg("qN_dot"),
           "g . nu = v_1 cos(beta_1 - phi) - v_2 cos(beta_2 - phi) (m/s): zero exactly for feasible "
@@ -297,17 +339,22 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "acceleration_residual",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return mapScalar(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::accelerationResidual(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+              return pinned::accelerationResidual(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
-          "g . nu_dot - b (m/s^2): zero exactly when q_N_ddot keeps feasible speeds feasible. A float or (n,).")
+          "g . nu_dot - b (m/s^2): zero exactly when q_N_ddot keeps feasible speeds feasible. A float or "
+          "(n,).")
       .def(
           "feasible_wheel_speeds",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::feasibleWheelSpeeds(s.p, row<9>(q, i), row<4>(v, i));
+              return pinned::feasibleWheelSpeeds(p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -315,16 +362,20 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "generalized_velocity",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<9, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::generalizedVelocity(s.p, row<9>(q, i), row<4>(v, i));
+              return pinned::generalizedVelocity(p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), "q_dot of the pinned beam from wheel speeds. (9,) or (n, 9).")
       .def(
           "generalized_acceleration",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<9, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::generalizedAcceleration(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+              return pinned::generalizedAcceleration(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -332,6 +383,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "torque_family",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(a, "qN_ddot", kNumWheels, b, "q");
@@ -339,20 +392,24 @@ void bindPinnedModel(nb::module_& m) {
             Output<bool> perpendicular(b, {});
             forEach(b, [&](std::size_t i) {
               const pinned::TorqueFamilyT<double> f =
-                  pinned::torqueFamily(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), s.width);
+                  pinned::torqueFamily(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
               rowOut<4>(zero.data, i) = f.zeroInternal;
               rowOut<4>(per.data, i) = f.perNewton;
               perpendicular.data[i] = f.perpendicular;
             });
-            return TorqueFamilyArrays{nb::cast(zero.array), nb::cast(per.array), scalarOrArray(b, perpendicular)};
+            return TorqueFamilyArrays{nb::cast(zero.array), nb::cast(per.array),
+                                      scalarOrArray(b, perpendicular)};
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
           "The torque family of a feasible motion: tau(s) = T^T (K nu_dot + h + s g) + N f sign(q_N_dot).")
       .def(
           "inverse_dynamics",
-          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a, const pinned::Allocation& rule) {
+          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
+             const pinned::Allocation& rule) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::inverseDynamics(s.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), rule, s.width);
+              return pinned::inverseDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), rule, width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"), nb::arg("allocation") = pinned::Allocation{},
@@ -360,7 +417,10 @@ void bindPinnedModel(nb::module_& m) {
           "(zero internal force by default). (4,) or (n, 4).")
       .def(
           "forces",
-          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a, const pinned::Allocation& rule) {
+          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
+             const pinned::Allocation& rule) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(a, "qN_ddot", kNumWheels, b, "q");
@@ -369,8 +429,8 @@ void bindPinnedModel(nb::module_& m) {
               const auto qi = row<9>(q, i);
               const auto vi = row<4>(v, i);
               const auto ai = row<4>(a, i);
-              const double si = pinned::torqueFamily(s.p, qi, vi, ai, s.width).internalForce(rule);
-              const pinned::Forces f = pinned::forces(s.p, qi, vi, ai, si);
+              const double si = pinned::torqueFamily(p, qi, vi, ai, width).internalForce(rule);
+              const pinned::Forces f = pinned::forces(p, qi, vi, ai, si);
               rowOut<2>(F1.data, i) = f.F1;
               rowOut<2>(F2.data, i) = f.F2;
               internal.data[i] = f.internalForce;
@@ -379,7 +439,7 @@ void bindPinnedModel(nb::module_& m) {
               rowOut<4>(mu.data, i) = f.mu;
             });
             return ForcesArrays{nb::cast(F1.array), nb::cast(F2.array), scalarOrArray(b, internal),
-                                nb::cast(Fx.array),  nb::cast(Fy.array), nb::cast(mu.array)};
+                                nb::cast(Fx.array), nb::cast(Fy.array), nb::cast(mu.array)};
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"), nb::arg("allocation") = pinned::Allocation{},
           "Pin forces F_1, F_2, the internal force, the wheels' ground forces Fx, Fy and the friction "
@@ -387,13 +447,16 @@ void bindPinnedModel(nb::module_& m) {
           "inverse_dynamics with that allocation).")
       .def(
           "friction_demand",
-          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a, const pinned::Allocation& rule) {
+          [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
+             const pinned::Allocation& rule) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
               const auto qi = row<9>(q, i);
               const auto vi = row<4>(v, i);
               const auto ai = row<4>(a, i);
-              const double si = pinned::torqueFamily(s.p, qi, vi, ai, s.width).internalForce(rule);
-              return pinned::forces(s.p, qi, vi, ai, si).mu;
+              const double si = pinned::torqueFamily(p, qi, vi, ai, width).internalForce(rule);
+              return pinned::forces(p, qi, vi, ai, si).mu;
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"), nb::arg("allocation") = pinned::Allocation{},
@@ -402,8 +465,10 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "forward_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau, double stabilization) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             return map<4, 1>(q, {{v, "qN_dot"}, {tau, "tau"}}, [&](std::size_t i) {
-              return pinned::forwardDynamics(s.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width,
+              return pinned::forwardDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width,
                                              stabilization);
             });
           },
@@ -414,6 +479,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "forward_dynamics_solution",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau, double stabilization) {
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(tau, "tau", kNumWheels, b, "q");
@@ -421,7 +488,7 @@ void bindPinnedModel(nb::module_& m) {
             Output<bool> perpendicular(b, {});
             forEach(b, [&](std::size_t i) {
               const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(
-                  s.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width, stabilization);
+                  p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), width, stabilization);
               rowOut<4>(acc.data, i) = f.qN_ddot;
               internal.data[i] = f.internalForce;
               perpendicular.data[i] = f.perpendicular;
@@ -434,10 +501,14 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "kinetic_energy",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            return mapScalar(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return pinned::kineticEnergy(s.p, row<9>(q, i), row<4>(v, i)); });
+            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
+            [[maybe_unused]] const double width = s.width;
+            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
+              return pinned::kineticEnergy(p, row<9>(q, i), row<4>(v, i));
+            });
           },
-          nb::arg("q"), nb::arg("qN_dot"), "E = nu^T K nu / 2 (J), eq. 3.8 on the pinned beam's constraints.");
+          nb::arg("q"), nb::arg("qN_dot"),
+          "E = nu^T K nu / 2 (J), eq. 3.8 on the pinned beam's constraints.");
 }
 
 }  // namespace

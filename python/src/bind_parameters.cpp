@@ -184,9 +184,11 @@ void bindParameters(nb::module_& m) {
            "Static load on each drive wheel (N): g (m0/2 + m1 + 2 m11) / 2.")
       .def(
           "set_static_wheel_loads", [](Parameters& p, double g) { p.setStaticWheelLoads(g); },
-          nb::arg("g") = kStandardGravity, "Sets every N_ij to static_wheel_load(g); call after changing a mass.")
+          nb::arg("g") = kStandardGravity,
+          "Sets every N_ij to static_wheel_load(g); call after changing a mass.")
       .def("__copy__", [](const Parameters& p) { return p; })
-      .def("__deepcopy__", [](const Parameters& p, nb::handle) { return p; }, nb::arg("memo"))
+      .def(
+          "__deepcopy__", [](const Parameters& p, nb::handle) { return p; }, nb::arg("memo"))
       .def("__repr__", &repr);
 }
 

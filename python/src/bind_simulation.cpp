@@ -39,7 +39,8 @@ void forEachOption(F&& f) {
     "maximum internal steps between two output times (> 0); IntegratorError CV_TOO_MUCH_WORK beyond");
   f("max_step", &IntegratorOptions::max_step, "largest step size (s); 0 = no limit");
   f("initial_step", &IntegratorOptions::initial_step, "first step size (s); 0 = CVODE's estimate");
-  f("max_order", &IntegratorOptions::max_order, "maximum order (Adams <= 12, BDF <= 5); 0 = the method's maximum");
+  f("max_order", &IntegratorOptions::max_order,
+    "maximum order (Adams <= 12, BDF <= 5); 0 = the method's maximum");
   f("resistance_width", &IntegratorOptions::resistance_width,
     "rolling-resistance regularisation sign(w) ~ tanh(w / width) (rad/s); 0 = exact sign");
 }
@@ -59,7 +60,8 @@ WheelVector torqueResult(const nb::object& value) {
                              .c_str());
   }
   if (tau.ndim() != 1 || tau.shape(0) != kNumWheels) {
-    throw nb::value_error(("torque: the callable returned shape " + shapeString(tau) + ", expected (4,)").c_str());
+    throw nb::value_error(
+        ("torque: the callable returned shape " + shapeString(tau) + ", expected (4,)").c_str());
   }
   return row<4>(tau, 0);
 }
@@ -86,8 +88,8 @@ SimulationArrays toArrays(const SimulationResult& r) {
     resistance_work.data[i] = s.resistance_work;
   }
   const auto c = [](Output<double>& o) { return nb::cast(o.array); };
-  return SimulationArrays{c(t),      c(q),           c(qN_dot),   c(qN_ddot), c(tau), c(energy), c(torque_work),
-                          c(resistance_work), r.statistics};
+  return SimulationArrays{c(t),      c(q),           c(qN_dot),          c(qN_ddot),  c(tau),
+                          c(energy), c(torque_work), c(resistance_work), r.statistics};
 }
 
 std::vector<double> timesOf(const In& times) {
@@ -137,10 +139,12 @@ void bindSimulation(nb::module_& m) {
         if (used != kwargs.size()) {
           for (auto [key, value] : kwargs) {
             bool known = false;
-            forEachOption([&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
+            forEachOption(
+                [&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
             if (!known) {
               throw nb::type_error(
-                  ("IntegratorOptions: unknown option '" + nb::cast<std::string>(nb::str(key)) + "'").c_str());
+                  ("IntegratorOptions: unknown option '" + nb::cast<std::string>(nb::str(key)) + "'")
+                      .c_str());
             }
           }
         }
@@ -157,11 +161,13 @@ void bindSimulation(nb::module_& m) {
     return s + ")";
   });
 
-  nb::class_<IntegratorStatistics>(m, "IntegratorStatistics", "CVODE's counters of one run, summed over restarts.")
+  nb::class_<IntegratorStatistics>(m, "IntegratorStatistics",
+                                   "CVODE's counters of one run, summed over restarts.")
       .def_ro("steps", &IntegratorStatistics::steps, "internal steps taken")
       .def_ro("rhs_evaluations", &IntegratorStatistics::rhs_evaluations, "right-hand-side calls")
       .def_ro("error_test_failures", &IntegratorStatistics::error_test_failures, "local error test failures")
-      .def_ro("nonlinear_iterations", &IntegratorStatistics::nonlinear_iterations, "nonlinear solver iterations")
+      .def_ro("nonlinear_iterations", &IntegratorStatistics::nonlinear_iterations,
+              "nonlinear solver iterations")
       .def_ro("nonlinear_convergence_failures", &IntegratorStatistics::nonlinear_convergence_failures)
       .def_ro("jacobian_evaluations", &IntegratorStatistics::jacobian_evaluations, "dense Jacobians (BDF)")
       .def_ro("rhs_evaluations_for_jacobian", &IntegratorStatistics::rhs_evaluations_for_jacobian)
@@ -178,7 +184,8 @@ void bindSimulation(nb::module_& m) {
       .def_ro("tau", &SimulationArrays::tau, "torques applied (n, 4) (N m)")
       .def_ro("energy", &SimulationArrays::energy, "kinetic energy E (n,) (J)")
       .def_ro("torque_work", &SimulationArrays::torque_work, "W_tau = int tau . q_N_dot dt (n,) (J)")
-      .def_ro("resistance_work", &SimulationArrays::resistance_work, "W_res, the work of rolling resistance (n,) (J)")
+      .def_ro("resistance_work", &SimulationArrays::resistance_work,
+              "W_res, the work of rolling resistance (n,) (J)")
       .def_ro("statistics", &SimulationArrays::statistics);
 
   const char* doc =
@@ -192,9 +199,9 @@ void bindSimulation(nb::module_& m) {
       "ParameterError, or what the callable raised.";
   m.def(
       "simulate",
-      [](const Parameters& p, const Trajectory& trajectory, const ArrayLike& times, std::optional<ArrayLike> q0,
-         std::optional<ArrayLike> qN_dot0, std::optional<double> t0, const IntegratorOptions& options,
-         std::optional<std::vector<double>> breakpoints) {
+      [](const Parameters& p, const Trajectory& trajectory, const ArrayLike& times,
+         std::optional<ArrayLike> q0, std::optional<ArrayLike> qN_dot0, std::optional<double> t0,
+         const IntegratorOptions& options, std::optional<std::vector<double>> breakpoints) {
         const std::vector<double> t = timesOf(times);
         const double start = t0 ? *t0 : t.front();
         const FormationState s0 = trajectory.kinematics(start);
@@ -211,7 +218,10 @@ void bindSimulation(nb::module_& m) {
         {
           nb::gil_scoped_release release;
           r = simulate(
-              p, [&trajectory](double time, const Configuration&, const WheelVector&) { return trajectory.torques(time); },
+              p,
+              [&trajectory](double time, const Configuration&, const WheelVector&) {
+                return trajectory.torques(time);
+              },
               start, q, v, t, options, knots);
         }
         return toArrays(r);
@@ -221,8 +231,9 @@ void bindSimulation(nb::module_& m) {
       nb::arg("breakpoints") = nb::none(), doc);
   m.def(
       "simulate",
-      [](const Parameters& p, const nb::callable& torque, const ArrayLike& times, const ArrayLike& q0, const ArrayLike& qN_dot0,
-         std::optional<double> t0, const IntegratorOptions& options, std::optional<std::vector<double>> breakpoints) {
+      [](const Parameters& p, const nb::callable& torque, const ArrayLike& times, const ArrayLike& q0,
+         const ArrayLike& qN_dot0, std::optional<double> t0, const IntegratorOptions& options,
+         std::optional<std::vector<double>> breakpoints) {
         const std::vector<double> t = timesOf(times);
         const Configuration q = configurationOf(q0, "q0");
         const WheelVector v = wheelsOf(qN_dot0, "qN_dot0");
@@ -232,11 +243,12 @@ void bindSimulation(nb::module_& m) {
           rowOut<9>(qa.data, 0) = qi;
           return torqueResult(torque(time, qa.array, vectorView(vi)));
         };
-        return toArrays(simulate(p, f, t0 ? *t0 : t.front(), q, v, t, options, breakpoints.value_or(std::vector<double>{})));
+        return toArrays(simulate(p, f, t0 ? *t0 : t.front(), q, v, t, options,
+                                 breakpoints.value_or(std::vector<double>{})));
       },
       nb::arg("parameters"), nb::arg("torque"), nb::arg("times"), nb::arg("q0"), nb::arg("qN_dot0"),
-      nb::arg("t0") = nb::none(), nb::arg("options") = IntegratorOptions{}, nb::arg("breakpoints") = nb::none(),
-      doc);
+      nb::arg("t0") = nb::none(), nb::arg("options") = IntegratorOptions{},
+      nb::arg("breakpoints") = nb::none(), doc);
 }
 
 }  // namespace coopdyn::python

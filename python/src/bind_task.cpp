@@ -24,7 +24,8 @@ namespace {
 Batch timeBatch(const In& t, const char* name) {
   if (t.ndim() == 0) return Batch{1, true};
   if (t.ndim() == 1) return Batch{t.shape(0), false};
-  throw nb::value_error((std::string(name) + ": expected a float or shape (n,), got " + shapeString(t)).c_str());
+  throw nb::value_error(
+      (std::string(name) + ": expected a float or shape (n,), got " + shapeString(t)).c_str());
 }
 
 nb::object scalarOr(const Batch& b, Output<double>& out) {
@@ -87,8 +88,8 @@ void bindTask(nb::module_& m) {
                    "and the duration (s).")
       .def(
           "__init__",
-          [](Task* self, const VelocityProfile& v, const VelocityProfile& omega, Formation formation, double x0,
-             double y0, double theta0, double duration) {
+          [](Task* self, const VelocityProfile& v, const VelocityProfile& omega, Formation formation,
+             double x0, double y0, double theta0, double duration) {
             Task* t = new (self) Task();
             t->v = v;
             t->omega = omega;
@@ -110,7 +111,8 @@ void bindTask(nb::module_& m) {
       .def_rw("y0", &Task::y0, "y_M(0) (m)")
       .def_rw("theta0", &Task::theta0, "theta(0), M's path heading (rad)")
       .def_rw("duration", &Task::duration, "length of the run (s)")
-      .def("validate", &Task::validate, "TrajectoryError for a non-finite start pose or profile, or a bad duration.");
+      .def("validate", &Task::validate,
+           "TrajectoryError for a non-finite start pose or profile, or a bad duration.");
 
   nb::class_<TrajectoryArrays>(m, "TrajectorySamples",
                                "Trajectory.evaluate() at n times: one array per quantity, leading axis n.")
@@ -126,7 +128,8 @@ void bindTask(nb::module_& m) {
       .def_ro("qN_ddot", &TrajectoryArrays::qN_ddot, "wheel accelerations (n, 4) (rad/s^2)")
       .def_ro("nu", &TrajectoryArrays::nu, "robot velocities [v_1, beta_1_dot, v_2, beta_2_dot] (n, 4)")
       .def_ro("nu_dot", &TrajectoryArrays::nu_dot, "their rates (n, 4)")
-      .def_ro("delta", &TrajectoryArrays::delta, "steering delta = beta_1 - phi (tandem; 0 abreast) (n,) (rad)")
+      .def_ro("delta", &TrajectoryArrays::delta,
+              "steering delta = beta_1 - phi (tandem; 0 abreast) (n,) (rad)")
       .def_ro("tau", &TrajectoryArrays::tau, "wheel torques M_ij (n, 4) (N m), eq. 4.4")
       .def_ro("constraint_forces", &TrajectoryArrays::constraint_forces, "lambda (n, 5), eq. 3.13")
       .def_ro("energy", &TrajectoryArrays::energy, "kinetic energy E (n,) (J), eq. 3.8")
@@ -173,11 +176,12 @@ void bindTask(nb::module_& m) {
               rowOut<5>(rigid.data, i) = s.rigidBeam;
             });
             const auto c = [](Output<double>& o) { return nb::cast(o.array); };
-            return TrajectoryArrays{c(T),      c(x),      c(y),      c(theta),  c(v),     c(omega),
-                                    c(q),      c(q_dot),  c(qN_dot), c(qN_ddot), c(nu),   c(nu_dot),
-                                    c(delta),  c(tau),    c(lambda), c(energy), c(power), c(rigid)};
+            return TrajectoryArrays{c(T),     c(x),     c(y),      c(theta),   c(v),     c(omega),
+                                    c(q),     c(q_dot), c(qN_dot), c(qN_ddot), c(nu),    c(nu_dot),
+                                    c(delta), c(tau),   c(lambda), c(energy),  c(power), c(rigid)};
           },
-          nb::arg("t"), "Everything along the trajectory at times t ((n,) or a float, s), as TrajectorySamples.")
+          nb::arg("t"),
+          "Everything along the trajectory at times t ((n,) or a float, s), as TrajectorySamples.")
       .def(
           "torques",
           [](const Trajectory& tr, const ArrayLike& t) -> Out {

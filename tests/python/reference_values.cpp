@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
   for (const State& s : states) put(pinned::feasibleWheelSpeeds(p, s.q, s.qN_dot));
   for (const State& s : states) put(pinned::generalizedVelocity(p, s.q, s.qN_dot));
   for (const State& s : states) put(pinned::generalizedAcceleration(p, s.q, s.qN_dot, s.qN_ddot));
-  for (const State& s : states) put(pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, pinned::Allocation{}, width));
+  for (const State& s : states)
+    put(pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, pinned::Allocation{}, width));
   for (const State& s : states) put(pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, minimum, width));
   for (const State& s : states) put(pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, width).perNewton);
   for (const State& s : states) {
