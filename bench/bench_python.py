@@ -12,7 +12,8 @@ Measures, for the paper's inverse dynamics (eq. 4.4):
      17 doubles in and 4 out per state) and over 1000 states that stay in the cache;
   4. the numpy formulation written from docs/model.md's closed forms
      (bench/numpy_reference.py), vectorised over the n states.
-Each figure is the best of --repeats runs (the least disturbed by other load).
+Each figure is the best of --repeats runs (the least disturbed by other load); the
+1000-state batch, like its C++ loop, the best of thousands of single calls.
 """
 
 import argparse
@@ -74,7 +75,7 @@ def main():
     cpp = cpp_loop(args.n, args.repeats)
     k = 1000  # a batch that stays in the cache, as a sampling-based MPC's would
     Qk, Vk, Ak = Q[:k].copy(), V[:k].copy(), A[:k].copy()
-    small = best(lambda: model.inverse_dynamics(Qk, Vk, Ak), 200, args.repeats) / k
+    small = best(lambda: model.inverse_dynamics(Qk, Vk, Ak), 1, 4000) / k  # best single call, as the C++ loop
     cpp_small = cpp_loop(k, 20000)
     m = min(args.n, 200_000)  # numpy's temporaries for 1e6 states would be 10 arrays of 128 MB
     vectorised = best(lambda: numpy_reference.inverse_dynamics(p, Q[:m], V[:m], A[:m]), 1, args.repeats) / m
