@@ -30,14 +30,14 @@ void forEachTrackingOption(F&& f) {
   f("lambda_", &TrackingOptions::lambda, "Slotine-Li Lambda (1/s)");
   f("kD", &TrackingOptions::kD, "Slotine-Li K_D (N m s/rad)");
   f("gamma", &TrackingOptions::gamma, "adaptation gain (1/(J s)), scaled per parameter by theta^2");
-  f("parameter_error", &TrackingOptions::parameterError,
+  f("parameter_error", &TrackingOptions::parameter_error,
     "every dynamic parameter of the controller's model off by this fraction (r, l1 stay right)");
-  f("beam_mass_estimate", &TrackingOptions::beamMassEstimate,
+  f("beam_mass_estimate", &TrackingOptions::beam_mass_estimate,
     "the adaptive controller's initial m0 (kg); NaN keeps the mistuned m0");
-  f("angle_offset", &TrackingOptions::angleOffset, "q_N(0) - q_N_ref(0) on every wheel (rad)");
-  f("speed_offset", &TrackingOptions::speedOffset, "q_N_dot(0) - q_N_dot_ref(0) on every wheel (rad/s)");
+  f("angle_offset", &TrackingOptions::angle_offset, "q_N(0) - q_N_ref(0) on every wheel (rad)");
+  f("speed_offset", &TrackingOptions::speed_offset, "q_N_dot(0) - q_N_dot_ref(0) on every wheel (rad/s)");
   f("rate", &TrackingOptions::rate, "output samples per second (Hz)");
-  f("controller_width", &TrackingOptions::controllerResistanceWidth,
+  f("controller_resistance_width", &TrackingOptions::controller_resistance_width,
     "the controllers' rolling-resistance width (rad/s); NaN takes integrator.resistance_width");
   f("integrator", &TrackingOptions::integrator, "CVODE options (default BDF at 1e-10)");
 }
@@ -119,8 +119,9 @@ void bindControl(nb::module_& m) {
 
   auto options = nb::class_<TrackingOptions>(
       m, "TrackingOptions",
-      "A closed-loop run's controller, gains, model error, start offsets and CVODE options; the defaults are "
-      "the documented experiment (README, 'coopdyn track').");
+      "A closed-loop run's controller, gains, model error, start offsets and CVODE options. The gains "
+      "have no default (NaN, rejected for the gains the controller uses); the model is the plant's and "
+      "the start on the reference unless parameter_error, angle_offset, speed_offset say otherwise.");
   options.def(
       "__init__",
       [](TrackingOptions* self, const nb::kwargs& kwargs) {
@@ -179,10 +180,10 @@ void bindControl(nb::module_& m) {
         for (std::size_t i = 0; i < b.n; ++i) {
           const TrackingSample& s = r.samples[i];
           t.data[i] = s.t;
-          rowOut<9>(qr.data, i) = s.qRef;
-          rowOut<4>(vr.data, i) = s.qNDotRef;
+          rowOut<9>(qr.data, i) = s.q_ref;
+          rowOut<4>(vr.data, i) = s.qN_dot_ref;
           rowOut<9>(q.data, i) = s.q;
-          rowOut<4>(v.data, i) = s.qNDot;
+          rowOut<4>(v.data, i) = s.qN_dot;
           rowOut<4>(tau.data, i) = s.tau;
           rowOut<kNumDynamicParameters>(theta_hat.data, i) = s.thetaHat;
           V.data[i] = s.lyapunov;
@@ -196,7 +197,7 @@ void bindControl(nb::module_& m) {
       },
       nb::arg("parameters"), nb::arg("task"), nb::arg("options") = TrackingOptions{},
       "Runs a tracking controller against the simulated formation along the task's reference wheel "
-      "motion from an offset start and with a wrong model (simulation/tracking_simulation.hpp), in C++ "
+      "motion, from the start and with the controller model the options give (simulation/tracking_simulation.hpp), in C++ "
       "with the GIL released. Raises ParameterError, TrajectoryError, coopdyn.Error (options), "
       "IntegratorError.");
 }

@@ -280,7 +280,7 @@ void bindPinnedModel(nb::module_& m) {
                   "a prescribed internal force s (N, tension positive)")
       .def_static("minimum_torque", &pinned::Allocation::minimumTorque, "the s that minimises |tau|")
       .def_rw("rule", &pinned::Allocation::rule)
-      .def_rw("internal_force", &pinned::Allocation::internalForce, "s (N), used by INTERNAL_FORCE");
+      .def_rw("internal_force", &pinned::Allocation::internal_force, "s (N), used by INTERNAL_FORCE");
 
   nb::class_<TorqueFamilyArrays>(m, "TorqueFamily",
                                  "The torques of a pinned-beam motion for every internal force s: "
@@ -393,8 +393,8 @@ void bindPinnedModel(nb::module_& m) {
             forEach(b, [&](std::size_t i) {
               const pinned::TorqueFamilyT<double> f =
                   pinned::torqueFamily(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
-              rowOut<4>(zero.data, i) = f.zeroInternal;
-              rowOut<4>(per.data, i) = f.perNewton;
+              rowOut<4>(zero.data, i) = f.zero_internal;
+              rowOut<4>(per.data, i) = f.per_newton;
               perpendicular.data[i] = f.perpendicular;
             });
             return TorqueFamilyArrays{nb::cast(zero.array), nb::cast(per.array),
@@ -433,7 +433,7 @@ void bindPinnedModel(nb::module_& m) {
               const pinned::Forces f = pinned::forces(p, qi, vi, ai, si);
               rowOut<2>(F1.data, i) = f.F1;
               rowOut<2>(F2.data, i) = f.F2;
-              internal.data[i] = f.internalForce;
+              internal.data[i] = f.internal_force;
               rowOut<4>(Fx.data, i) = f.Fx;
               rowOut<2>(Fy.data, i) = f.Fy;
               rowOut<4>(mu.data, i) = f.mu;
@@ -490,7 +490,7 @@ void bindPinnedModel(nb::module_& m) {
               const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(
                   p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), width, stabilization);
               rowOut<4>(acc.data, i) = f.qN_ddot;
-              internal.data[i] = f.internalForce;
+              internal.data[i] = f.internal_force;
               perpendicular.data[i] = f.perpendicular;
             });
             return ForwardSolutionArrays{nb::cast(acc.array), scalarOrArray(b, internal),

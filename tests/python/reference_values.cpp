@@ -80,13 +80,13 @@ int main(int argc, char** argv) {
   for (const State& s : states)
     put(pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, pinned::Allocation{}, width));
   for (const State& s : states) put(pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, minimum, width));
-  for (const State& s : states) put(pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, width).perNewton);
+  for (const State& s : states) put(pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, width).per_newton);
   for (const State& s : states) {
     const double internal = pinned::torqueFamily(p, s.q, s.qN_dot, s.qN_ddot, width).internalForce(minimum);
     const pinned::Forces f = pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, internal);
     put(f.F1);
     put(f.F2);
-    put(f.internalForce);
+    put(f.internal_force);
     put(f.Fx);
     put(f.Fy);
     put(f.mu);
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   for (const State& s : states) {
     const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(p, s.q, s.qN_dot, s.tau, width, 2.0);
     put(f.qN_ddot);
-    put(f.internalForce);
+    put(f.internal_force);
   }
   for (const State& s : states) put(pinned::kineticEnergy(p, s.q, s.qN_dot));
   return 0;

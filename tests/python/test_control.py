@@ -35,7 +35,10 @@ def test_slotine_li_batched_equals_looped_and_checks_gains():
 
 def test_adaptive_tracking_meets_the_documented_error():
     """README: RMS wheel-angle error 2.2e-4 rad over the second half of the default task."""
-    r = coopdyn.simulate_tracking(coopdyn.Parameters.defaults(), coopdyn.Task.default())
+    experiment = coopdyn.TrackingOptions(kp=900.0, kd=60.0, lambda_=20.0, kD=10.0, gamma=10.0,
+                                         parameter_error=0.2, beam_mass_estimate=0.0, angle_offset=0.2,
+                                         speed_offset=1.0)  # apps/track_command.cpp's experiment()
+    r = coopdyn.simulate_tracking(coopdyn.Parameters.defaults(), coopdyn.Task.default(), experiment)
     error = r.q[:, WHEEL_ANGLES] - r.q_ref[:, WHEEL_ANGLES]
     rms = np.sqrt(np.mean(error[r.t >= 10.0] ** 2))
     assert rms == pytest.approx(2.2e-4, rel=0.05)
@@ -45,15 +48,15 @@ def test_adaptive_tracking_meets_the_documented_error():
 def test_tracking_options_map_every_field():
     o = coopdyn.TrackingOptions(controller=coopdyn.TrackingController.SLOTINE_LI, kp=1.0, kd=2.0, lambda_=3.0,
                                 kD=4.0, gamma=5.0, parameter_error=0.1, beam_mass_estimate=2.0, angle_offset=0.3,
-                                speed_offset=0.4, rate=50.0, controller_width=0.0,
+                                speed_offset=0.4, rate=50.0, controller_resistance_width=0.0,
                                 integrator=coopdyn.IntegratorOptions(relative_tolerance=1e-9))
     assert (o.controller, o.kp, o.kd, o.lambda_, o.kD, o.gamma, o.parameter_error, o.beam_mass_estimate,
-            o.angle_offset, o.speed_offset, o.rate, o.controller_width, o.integrator.relative_tolerance) == (
+            o.angle_offset, o.speed_offset, o.rate, o.controller_resistance_width, o.integrator.relative_tolerance) == (
         coopdyn.TrackingController.SLOTINE_LI, 1.0, 2.0, 3.0, 4.0, 5.0, 0.1, 2.0, 0.3, 0.4, 50.0, 0.0, 1e-9)
     o.integrator.absolute_tolerance = 1e-7  # a view into the options
     assert o.integrator.absolute_tolerance == 1e-7
-    with pytest.raises(coopdyn.Error, match="tracking option kp"):
+    with pytest.raises(coopdyn.Error, match="kD"):  # the adaptive controller's gains have no default
         coopdyn.simulate_tracking(coopdyn.Parameters.defaults(), coopdyn.Task.default(),
-                                  coopdyn.TrackingOptions(kp=-1.0))
+                                  coopdyn.TrackingOptions(lambda_=20.0, gamma=10.0))
     with pytest.raises(TypeError, match="unknown option 'Kp'"):
         coopdyn.TrackingOptions(Kp=1.0)
