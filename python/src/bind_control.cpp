@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "coopdyn/control/controllers.hpp"
 #include "coopdyn/simulation/tracking_simulation.hpp"
+#include "fields.hpp"
 
 namespace coopdyn::python {
 
@@ -20,8 +21,7 @@ namespace nb = nanobind;
 namespace {
 
 /// The one place that maps the Python names of the tracking options to the
-/// fields of coopdyn::TrackingOptions (see forEachOption() in
-/// bind_simulation.cpp for the integrator's).
+/// fields of coopdyn::TrackingOptions (bindFields(), fields.hpp).
 template <typename F>
 void forEachTrackingOption(F&& f) {
   f("controller", &TrackingOptions::controller, "which controller runs");
@@ -122,33 +122,7 @@ void bindControl(nb::module_& m) {
       "A closed-loop run's controller, gains, model error, start offsets and CVODE options. The gains "
       "have no default (NaN, rejected for the gains the controller uses); the model is the plant's and "
       "the start on the reference unless parameter_error, angle_offset, speed_offset say otherwise.");
-  options.def(
-      "__init__",
-      [](TrackingOptions* self, const nb::kwargs& kwargs) {
-        TrackingOptions* o = new (self) TrackingOptions();
-        std::size_t used = 0;
-        forEachTrackingOption([&](const char* name, auto member, const char*) {
-          using Field = std::remove_reference_t<decltype(o->*member)>;
-          if (kwargs.contains(name)) {
-            o->*member = nb::cast<Field>(kwargs[name]);
-            ++used;
-          }
-        });
-        if (used != kwargs.size()) {
-          for (auto [key, value] : kwargs) {
-            bool known = false;
-            forEachTrackingOption(
-                [&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
-            if (!known) {
-              throw nb::type_error(
-                  ("TrackingOptions: unknown option '" + nb::cast<std::string>(nb::str(key)) + "'").c_str());
-            }
-          }
-        }
-      },
-      "Every option by keyword; those not given keep their defaults.");
-  forEachTrackingOption(
-      [&](const char* name, auto member, const char* doc) { options.def_rw(name, member, doc); });
+  bindFields(options, "TrackingOptions", [](auto&& f) { forEachTrackingOption(f); });
   options.def("validate", &TrackingOptions::validate, "coopdyn.Error naming the first option out of range.");
 
   nb::class_<TrackingArrays>(m, "TrackingResult", "A closed-loop run: one row per output sample.")
@@ -197,7 +171,8 @@ void bindControl(nb::module_& m) {
       },
       nb::arg("parameters"), nb::arg("task"), nb::arg("options") = TrackingOptions{},
       "Runs a tracking controller against the simulated formation along the task's reference wheel "
-      "motion, from the start and with the controller model the options give (simulation/tracking_simulation.hpp), in C++ "
+      "motion, from the start and with the controller model the options give "
+      "(simulation/tracking_simulation.hpp), in C++ "
       "with the GIL released. Raises ParameterError, TrajectoryError, coopdyn.Error (options), "
       "IntegratorError.");
 }

@@ -18,6 +18,7 @@
 #include "bindings.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/task.hpp"
+#include "fields.hpp"
 
 namespace coopdyn::python {
 
@@ -26,9 +27,7 @@ namespace nb = nanobind;
 namespace {
 
 /// The one place that maps the Python names of the integrator options to the
-/// fields of coopdyn::IntegratorOptions: the attributes, the keyword
-/// constructor and repr() all come from it, so a renamed C++ field is a
-/// one-line change here and the Python names stay.
+/// fields of coopdyn::IntegratorOptions (bindFields(), fields.hpp).
 template <typename F>
 void forEachOption(F&& f) {
   f("method", &IntegratorOptions::method, "CVODE's linear multistep family (ADAMS or BDF)");
@@ -124,42 +123,7 @@ void bindSimulation(nb::module_& m) {
       m, "IntegratorOptions",
       "Options of the CVODE simulator (simulation/forward_simulation.hpp); the defaults suit the default "
       "task. Keyword constructor: IntegratorOptions(relative_tolerance=1e-10, ...).");
-  options.def(
-      "__init__",
-      [](IntegratorOptions* self, const nb::kwargs& kwargs) {
-        IntegratorOptions* o = new (self) IntegratorOptions();
-        std::size_t used = 0;
-        forEachOption([&](const char* name, auto member, const char*) {
-          using Field = std::remove_reference_t<decltype(o->*member)>;
-          if (kwargs.contains(name)) {
-            o->*member = nb::cast<Field>(kwargs[name]);
-            ++used;
-          }
-        });
-        if (used != kwargs.size()) {
-          for (auto [key, value] : kwargs) {
-            bool known = false;
-            forEachOption(
-                [&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
-            if (!known) {
-              throw nb::type_error(
-                  ("IntegratorOptions: unknown option '" + nb::cast<std::string>(nb::str(key)) + "'")
-                      .c_str());
-            }
-          }
-        }
-      },
-      "Every option by keyword; those not given keep their defaults.");
-  forEachOption([&](const char* name, auto member, const char* doc) { options.def_rw(name, member, doc); });
-  options.def("__repr__", [](nb::handle self) {
-    std::string s = "coopdyn.IntegratorOptions(";
-    bool first = true;
-    forEachOption([&](const char* name, auto, const char*) {
-      s += (first ? "" : ", ") + std::string(name) + "=" + nb::cast<std::string>(nb::repr(self.attr(name)));
-      first = false;
-    });
-    return s + ")";
-  });
+  bindFields(options, "IntegratorOptions", [](auto&& f) { forEachOption(f); });
 
   nb::class_<IntegratorStatistics>(m, "IntegratorStatistics",
                                    "CVODE's counters of one run, summed over restarts.")
