@@ -30,25 +30,30 @@ struct WheelArg {
   const char* name;
 };
 
-/// f(i) (a Rows x Cols Eigen matrix) for every state i of the batch that q
-/// (9,) or (n, 9) sets; the wheel arguments must match it.
-template <int Rows, int Cols, typename F>
-Out map(const In& q, std::initializer_list<WheelArg> wheels, const F& f) {
+/// f(m, i) (a Rows x Cols Eigen matrix) for every state i of the batch that
+/// q (9,) or (n, 9) sets; the wheel arguments must match it. f gets m, a
+/// local copy of the model: through a reference to the model object, every
+/// store to the output could alias the parameters, and the compiler would
+/// recompute their derived constants (r/2, r/(2 l1), ...) for each state.
+template <int Rows, int Cols, typename Model, typename F>
+Out map(const Model& model, const In& q, std::initializer_list<WheelArg> wheels, const F& f) {
+  const Model m = model;
   const Batch b = leadingBatch(q, "q", kNumCoordinates);
   for (const WheelArg& w : wheels) requireBatch(w.array, w.name, kNumWheels, b, "q");
   Output<double> out = Cols == 1 ? Output<double>(b, {Rows}) : Output<double>(b, {Rows, Cols});
-  forEach(b, [&](std::size_t i) { rowOut<Rows, Cols>(out.data, i) = f(i); });
+  forEach(b, [&](std::size_t i) { rowOut<Rows, Cols>(out.data, i) = f(m, i); });
   return out.array;
 }
 
 /// The same for a scalar per state: a float for one state, (n,) for n.
-template <typename F>
-nb::object mapScalar(const In& q, std::initializer_list<WheelArg> wheels, const F& f) {
+template <typename Model, typename F>
+nb::object mapScalar(const Model& model, const In& q, std::initializer_list<WheelArg> wheels, const F& f) {
+  const Model m = model;
   const Batch b = leadingBatch(q, "q", kNumCoordinates);
   for (const WheelArg& w : wheels) requireBatch(w.array, w.name, kNumWheels, b, "q");
-  if (b.single) return nb::float_(f(std::size_t{0}));
+  if (b.single) return nb::float_(f(m, std::size_t{0}));
   Output<double> out(b, {});
-  forEach(b, [&](std::size_t i) { out.data[i] = f(i); });
+  forEach(b, [&](std::size_t i) { out.data[i] = f(m, i); });
   return nb::cast(out.array);
 }
 
@@ -115,27 +120,23 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "kinematic_matrix",
           [](const M& s, const ArrayLike& q) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<9, 4>(q, {}, [&](std::size_t i) { return kinematicMatrix(p, row<9>(q, i)); });
+            return map<9, 4>(s, q, {},
+                             [&](const M& m, std::size_t i) { return kinematicMatrix(m.p, row<9>(q, i)); });
           },
           nb::arg("q"), "D(q), eq. 2.4: q_dot = D(q) q_N_dot. (9, 4) or (n, 9, 4).")
       .def(
           "generalized_velocity",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<9, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return generalizedVelocity(p, row<9>(q, i), row<4>(v, i));
+            return map<9, 1>(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return generalizedVelocity(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), "q_dot = D(q) q_N_dot, eq. 2.3. (9,) or (n, 9).")
       .def(
           "M_N",
           [](const M& s, const ArrayLike& q) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 4>(q, {}, [&](std::size_t i) { return projectedMassMatrix(p, row<9>(q, i)); });
+            return map<4, 4>(
+                s, q, {}, [&](const M& m, std::size_t i) { return projectedMassMatrix(m.p, row<9>(q, i)); });
           },
           nb::arg("q"),
           "M_N(q) = D^T M D, eq. 4.3, in closed form: the mass matrix in the wheel angles "
@@ -143,10 +144,8 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "C_N",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 4>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return projectedCoriolisMatrix(p, row<9>(q, i), row<4>(v, i));
+            return map<4, 4>(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return projectedCoriolisMatrix(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -155,20 +154,17 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "bias",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}},
-                             [&](std::size_t i) { return projectedBias(p, row<9>(q, i), row<4>(v, i)); });
+            return map<4, 1>(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return projectedBias(m.p, row<9>(q, i), row<4>(v, i));
+            });
           },
           nb::arg("q"), nb::arg("qN_dot"),
           "The bias C_N(q, q_N_dot) q_N_dot of eq. 4.4 (N m). (4,) or (n, 4).")
       .def(
           "inverse_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return inverseDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
+            return map<4, 1>(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return inverseDynamics(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), m.width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -177,10 +173,8 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "forward_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}, {tau, "tau"}}, [&](std::size_t i) {
-              return forwardDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), width);
+            return map<4, 1>(s, q, {{v, "qN_dot"}, {tau, "tau"}}, [&](const M& m, std::size_t i) {
+              return forwardDynamics(m.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), m.width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("tau"),
@@ -189,10 +183,8 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "constraint_forces",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<5, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return constraintForces(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+            return map<5, 1>(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return constraintForces(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -201,10 +193,8 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "kinetic_energy",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return projectedKineticEnergy(p, row<9>(q, i), row<4>(v, i));
+            return mapScalar(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return projectedKineticEnergy(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -212,10 +202,8 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "kinetic_energy_rate",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return mapScalar(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return kineticEnergyRate(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+            return mapScalar(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return kineticEnergyRate(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -223,11 +211,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "regressor",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, kNumDynamicParameters>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return regressor(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
-            });
+            return map<4, kNumDynamicParameters>(
+                s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+                  return regressor(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), m.width);
+                });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
           "Y(q, q_N_dot, q_N_ddot) (4, 10) with Y theta = tau of eq. 4.4 for theta = "
@@ -235,12 +222,10 @@ void bindPaperModel(nb::module_& m) {
       .def(
           "reference_regressor",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& vr, const ArrayLike& ar) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
             return map<4, kNumDynamicParameters>(
-                q, {{v, "qN_dot"}, {vr, "qNr_dot"}, {ar, "qNr_ddot"}}, [&](std::size_t i) {
-                  return referenceRegressor(p, row<9>(q, i), row<4>(v, i), row<4>(vr, i), row<4>(ar, i),
-                                            width);
+                s, q, {{v, "qN_dot"}, {vr, "qNr_dot"}, {ar, "qNr_ddot"}}, [&](const M& m, std::size_t i) {
+                  return referenceRegressor(m.p, row<9>(q, i), row<4>(v, i), row<4>(vr, i), row<4>(ar, i),
+                                            m.width);
                 });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qNr_dot"), nb::arg("qNr_ddot"),
@@ -327,10 +312,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "speed_residual",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::speedResidual(p, row<9>(q, i), row<4>(v, i));
+            return mapScalar(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return pinned::speedResidual(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -339,10 +322,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "acceleration_residual",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return mapScalar(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::accelerationResidual(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+            return mapScalar(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return pinned::accelerationResidual(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -351,10 +332,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "feasible_wheel_speeds",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::feasibleWheelSpeeds(p, row<9>(q, i), row<4>(v, i));
+            return map<4, 1>(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return pinned::feasibleWheelSpeeds(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
@@ -362,20 +341,16 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "generalized_velocity",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<9, 1>(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::generalizedVelocity(p, row<9>(q, i), row<4>(v, i));
+            return map<9, 1>(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return pinned::generalizedVelocity(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), "q_dot of the pinned beam from wheel speeds. (9,) or (n, 9).")
       .def(
           "generalized_acceleration",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<9, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::generalizedAcceleration(p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
+            return map<9, 1>(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return pinned::generalizedAcceleration(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"),
@@ -383,8 +358,7 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "torque_family",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
+            const M m = s;  // a local copy, as in map()
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(a, "qN_ddot", kNumWheels, b, "q");
@@ -392,7 +366,7 @@ void bindPinnedModel(nb::module_& m) {
             Output<bool> perpendicular(b, {});
             forEach(b, [&](std::size_t i) {
               const pinned::TorqueFamilyT<double> f =
-                  pinned::torqueFamily(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), width);
+                  pinned::torqueFamily(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), m.width);
               rowOut<4>(zero.data, i) = f.zero_internal;
               rowOut<4>(per.data, i) = f.per_newton;
               perpendicular.data[i] = f.perpendicular;
@@ -406,10 +380,8 @@ void bindPinnedModel(nb::module_& m) {
           "inverse_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
              const pinned::Allocation& rule) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
-              return pinned::inverseDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(a, i), rule, width);
+            return map<4, 1>(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
+              return pinned::inverseDynamics(m.p, row<9>(q, i), row<4>(v, i), row<4>(a, i), rule, m.width);
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"), nb::arg("allocation") = pinned::Allocation{},
@@ -419,8 +391,7 @@ void bindPinnedModel(nb::module_& m) {
           "forces",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
              const pinned::Allocation& rule) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
+            const M m = s;  // a local copy, as in map()
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(a, "qN_ddot", kNumWheels, b, "q");
@@ -429,8 +400,8 @@ void bindPinnedModel(nb::module_& m) {
               const auto qi = row<9>(q, i);
               const auto vi = row<4>(v, i);
               const auto ai = row<4>(a, i);
-              const double si = pinned::torqueFamily(p, qi, vi, ai, width).internalForce(rule);
-              const pinned::Forces f = pinned::forces(p, qi, vi, ai, si);
+              const double si = pinned::torqueFamily(m.p, qi, vi, ai, m.width).internalForce(rule);
+              const pinned::Forces f = pinned::forces(m.p, qi, vi, ai, si);
               rowOut<2>(F1.data, i) = f.F1;
               rowOut<2>(F2.data, i) = f.F2;
               internal.data[i] = f.internal_force;
@@ -449,14 +420,12 @@ void bindPinnedModel(nb::module_& m) {
           "friction_demand",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
              const pinned::Allocation& rule) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](std::size_t i) {
+            return map<4, 1>(s, q, {{v, "qN_dot"}, {a, "qN_ddot"}}, [&](const M& m, std::size_t i) {
               const auto qi = row<9>(q, i);
               const auto vi = row<4>(v, i);
               const auto ai = row<4>(a, i);
-              const double si = pinned::torqueFamily(p, qi, vi, ai, width).internalForce(rule);
-              return pinned::forces(p, qi, vi, ai, si).mu;
+              const double si = pinned::torqueFamily(m.p, qi, vi, ai, m.width).internalForce(rule);
+              return pinned::forces(m.p, qi, vi, ai, si).mu;
             });
           },
           nb::arg("q"), nb::arg("qN_dot"), nb::arg("qN_ddot"), nb::arg("allocation") = pinned::Allocation{},
@@ -465,10 +434,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "forward_dynamics",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau, double stabilization) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return map<4, 1>(q, {{v, "qN_dot"}, {tau, "tau"}}, [&](std::size_t i) {
-              return pinned::forwardDynamics(p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width,
+            return map<4, 1>(s, q, {{v, "qN_dot"}, {tau, "tau"}}, [&](const M& m, std::size_t i) {
+              return pinned::forwardDynamics(m.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), s.width,
                                              stabilization);
             });
           },
@@ -479,8 +446,7 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "forward_dynamics_solution",
           [](const M& s, const ArrayLike& q, const ArrayLike& v, const ArrayLike& tau, double stabilization) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
+            const M m = s;  // a local copy, as in map()
             const Batch b = leadingBatch(q, "q", kNumCoordinates);
             requireBatch(v, "qN_dot", kNumWheels, b, "q");
             requireBatch(tau, "tau", kNumWheels, b, "q");
@@ -488,7 +454,7 @@ void bindPinnedModel(nb::module_& m) {
             Output<bool> perpendicular(b, {});
             forEach(b, [&](std::size_t i) {
               const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(
-                  p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), width, stabilization);
+                  m.p, row<9>(q, i), row<4>(v, i), row<4>(tau, i), m.width, stabilization);
               rowOut<4>(acc.data, i) = f.qN_ddot;
               internal.data[i] = f.internal_force;
               perpendicular.data[i] = f.perpendicular;
@@ -501,10 +467,8 @@ void bindPinnedModel(nb::module_& m) {
       .def(
           "kinetic_energy",
           [](const M& s, const ArrayLike& q, const ArrayLike& v) {
-            const Parameters p = s.p;  // a local copy: stores to the output cannot alias it
-            [[maybe_unused]] const double width = s.width;
-            return mapScalar(q, {{v, "qN_dot"}}, [&](std::size_t i) {
-              return pinned::kineticEnergy(p, row<9>(q, i), row<4>(v, i));
+            return mapScalar(s, q, {{v, "qN_dot"}}, [&](const M& m, std::size_t i) {
+              return pinned::kineticEnergy(m.p, row<9>(q, i), row<4>(v, i));
             });
           },
           nb::arg("q"), nb::arg("qN_dot"),
