@@ -44,7 +44,7 @@ void forEachTrackingOption(F&& f) {
 
 /// simulateTracking() as arrays.
 struct TrackingArrays {
-  nb::object t, q_ref, qN_dot_ref, q, qN_dot, tau, theta_hat, lyapunov, theta, gamma_diagonal;
+  Out t, q_ref, qN_dot_ref, q, qN_dot, tau, theta_hat, lyapunov, theta, gamma_diagonal;
   IntegratorStatistics statistics;
 };
 

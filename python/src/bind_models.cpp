@@ -86,17 +86,21 @@ struct PinnedModel {
 
 /// pinned::torqueFamily() per state.
 struct TorqueFamilyArrays {
-  nb::object zero_internal, per_newton, perpendicular;
+  Out zero_internal, per_newton;
+  nb::object perpendicular;  // bool, or (n,) bool
 };
 
 /// pinned::forces() per state.
 struct ForcesArrays {
-  nb::object F1, F2, internal_force, Fx, Fy, mu;
+  Out F1, F2;
+  nb::object internal_force;  // float, or (n,)
+  Out Fx, Fy, mu;
 };
 
 /// pinned::forwardDynamicsSolution() per state.
 struct ForwardSolutionArrays {
-  nb::object qN_ddot, internal_force, perpendicular;
+  Out qN_ddot;
+  nb::object internal_force, perpendicular;  // float and bool, or (n,) each
 };
 
 const char* const kDocQ =

@@ -29,7 +29,9 @@ PyObject* gIntegratorError = nullptr;
 PyObject* gIntegratorOptionError = nullptr;
 
 PyObject* newException(nb::module_& m, const char* name, PyObject* bases, const char* doc) {
-  const std::string qualified = std::string("coopdyn.") + name;
+  // In the module's own name (coopdyn._core once installed), like the bound
+  // classes, so that stubgen writes them into _core.pyi.
+  const std::string qualified = nb::cast<std::string>(m.attr("__name__")) + "." + name;
   PyObject* type = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, bases, nullptr);
   if (!type) throw nb::python_error();
   m.attr(name) = nb::handle(type);
@@ -62,6 +64,13 @@ void bindErrors(nb::module_& m) {
   gIntegratorOptionError = newException(m, "IntegratorOptionError", pair(gError, PyExc_ValueError),
                                         "An integrator option is out of range "
                                         "(coopdyn::IntegratorOptionError); `field` names it.");
+  // Class-level defaults of the attributes each raise sets, so that the stubs declare them.
+  nb::setattr(gParameterError, "field", nb::str(""));
+  nb::setattr(gIntegratorOptionError, "field", nb::str(""));
+  nb::setattr(gIntegratorError, "function", nb::str(""));
+  nb::setattr(gIntegratorError, "flag", nb::int_(0));
+  nb::setattr(gIntegratorError, "flag_name", nb::str(""));
+  nb::setattr(gIntegratorError, "time", nb::float_(0.0));
 
   // Most derived first: each C++ error becomes its Python class with the
   // library's message, and the fields the C++ error carries.

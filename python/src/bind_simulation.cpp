@@ -46,7 +46,7 @@ void forEachOption(F&& f) {
 
 /// simulate() as arrays: one row per output time.
 struct SimulationArrays {
-  nb::object t, q, qN_dot, qN_ddot, tau, energy, torque_work, resistance_work;
+  Out t, q, qN_dot, qN_ddot, tau, energy, torque_work, resistance_work;
   IntegratorStatistics statistics;
 };
 

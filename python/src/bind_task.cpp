@@ -35,7 +35,7 @@ nb::object scalarOr(const Batch& b, Output<double>& out) {
 
 /// Trajectory::evaluate() at each time, one array per quantity.
 struct TrajectoryArrays {
-  nb::object t, x, y, theta, v, omega, q, q_dot, qN_dot, qN_ddot, nu, nu_dot, delta, tau, constraint_forces,
+  Out t, x, y, theta, v, omega, q, q_dot, qN_dot, qN_ddot, nu, nu_dot, delta, tau, constraint_forces,
       energy, power, rigid_beam;
 };
 

@@ -182,3 +182,20 @@ def test_torque_callable_must_return_four_floats():
         coopdyn.simulate(p, lambda t, q, w: [0.0] * 3, np.linspace(0, 1, 3), np.zeros(9), np.ones(4))
     with pytest.raises(TypeError, match="torque: the callable returned"):
         coopdyn.simulate(p, lambda t, q, w: "no", np.linspace(0, 1, 3), np.zeros(9), np.ones(4))
+
+
+def test_stubs_type_check_with_mypy(tmp_path):
+    """The installed stubs let mypy check a typical script, and flag a wrong call."""
+    pytest.importorskip("mypy")
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    sample = ROOT / "tests/python/typecheck_sample.py"
+    wrong = tmp_path / "wrong.py"
+    wrong.write_text("import coopdyn\ncoopdyn.PaperModel(coopdyn.Parameters()).inverse_dynamics([0.0] * 9)\n")
+    run = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir", str(tmp_path / "cache"),
+                          str(sample), str(wrong)], capture_output=True, text=True, cwd=tmp_path)
+    lines = [line for line in run.stdout.splitlines() if ": error:" in line]
+    assert len(lines) == 1 and "wrong.py:2" in lines[0] and "qN_dot" in lines[0], run.stdout
