@@ -27,6 +27,7 @@ PyObject* gParameterError = nullptr;
 PyObject* gTrajectoryError = nullptr;
 PyObject* gIntegratorError = nullptr;
 PyObject* gIntegratorOptionError = nullptr;
+PyObject* gInfeasibleStateError = nullptr;
 
 PyObject* newException(nb::module_& m, const char* name, PyObject* bases, const char* doc) {
   // In the module's own name (coopdyn._core once installed), like the bound
@@ -64,9 +65,14 @@ void bindErrors(nb::module_& m) {
   gIntegratorOptionError = newException(m, "IntegratorOptionError", pair(gError, PyExc_ValueError),
                                         "An integrator option is out of range "
                                         "(coopdyn::IntegratorOptionError); `field` names it.");
+  gInfeasibleStateError = newException(m, "InfeasibleStateError", gIntegratorOptionError,
+                                       "Initial wheel speeds the pinned beam cannot have "
+                                       "(coopdyn::InfeasibleStateError): `residual` is their speed "
+                                       "residual g . nu (m/s).");
   // Class-level defaults of the attributes each raise sets, so that the stubs declare them.
   nb::setattr(gParameterError, "field", nb::str(""));
   nb::setattr(gIntegratorOptionError, "field", nb::str(""));
+  nb::setattr(gInfeasibleStateError, "residual", nb::float_(0.0));
   nb::setattr(gIntegratorError, "function", nb::str(""));
   nb::setattr(gIntegratorError, "flag", nb::int_(0));
   nb::setattr(gIntegratorError, "flag_name", nb::str(""));
@@ -77,6 +83,9 @@ void bindErrors(nb::module_& m) {
   nb::register_exception_translator([](const std::exception_ptr& p, void*) {
     try {
       std::rethrow_exception(p);
+    } catch (const InfeasibleStateError& e) {
+      raise(gInfeasibleStateError, e.what(), std::pair{"field", nb::str(e.field().c_str())},
+            std::pair{"residual", nb::float_(e.residual())});
     } catch (const IntegratorOptionError& e) {
       raise(gIntegratorOptionError, e.what(), std::pair{"field", nb::str(e.field().c_str())});
     } catch (const IntegratorError& e) {

@@ -30,6 +30,9 @@ namespace {
 /// fields of coopdyn::IntegratorOptions (bindFields(), fields.hpp).
 template <typename F>
 void forEachOption(F&& f) {
+  f("model", &IntegratorOptions::model, "the plant: PlantModel.PAPER (the default) or PlantModel.PINNED");
+  f("constraint_stabilization", &IntegratorOptions::constraint_stabilization,
+    "Baumgarte stabilization k (1/s) of the pinned beam's speed residual (pinned plant only)");
   f("method", &IntegratorOptions::method, "CVODE's linear multistep family (ADAMS or BDF)");
   f("relative_tolerance", &IntegratorOptions::relative_tolerance, "relative tolerance (> 0)");
   f("absolute_tolerance", &IntegratorOptions::absolute_tolerance,
@@ -46,7 +49,7 @@ void forEachOption(F&& f) {
 
 /// simulate() as arrays: one row per output time.
 struct SimulationArrays {
-  Out t, q, qN_dot, qN_ddot, tau, energy, torque_work, resistance_work;
+  Out t, q, qN_dot, qN_ddot, tau, energy, torque_work, resistance_work, internal_force, speed_residual;
   IntegratorStatistics statistics;
 };
 
@@ -74,7 +77,7 @@ nb::object vectorView(const WheelVector& v) {
 SimulationArrays toArrays(const SimulationResult& r) {
   const Batch b{r.samples.size(), false};
   Output<double> t(b, {}), q(b, {9}), qN_dot(b, {4}), qN_ddot(b, {4}), tau(b, {4}), energy(b, {}),
-      torque_work(b, {}), resistance_work(b, {});
+      torque_work(b, {}), resistance_work(b, {}), internal_force(b, {}), speed_residual(b, {});
   for (std::size_t i = 0; i < b.n; ++i) {
     const SimulationSample& s = r.samples[i];
     t.data[i] = s.t;
@@ -85,10 +88,14 @@ SimulationArrays toArrays(const SimulationResult& r) {
     energy.data[i] = s.energy;
     torque_work.data[i] = s.torque_work;
     resistance_work.data[i] = s.resistance_work;
+    internal_force.data[i] = s.internal_force;
+    speed_residual.data[i] = s.speed_residual;
   }
   const auto c = [](Output<double>& o) { return nb::cast(o.array); };
-  return SimulationArrays{c(t),      c(q),           c(qN_dot),          c(qN_ddot),  c(tau),
-                          c(energy), c(torque_work), c(resistance_work), r.statistics};
+  return SimulationArrays{
+      c(t),        c(q),           c(qN_dot),          c(qN_ddot),        c(tau),
+      c(energy),   c(torque_work), c(resistance_work), c(internal_force), c(speed_residual),
+      r.statistics};
 }
 
 std::vector<double> timesOf(const In& times) {
@@ -115,6 +122,10 @@ WheelVector wheelsOf(const In& v, const char* name) {
 }  // namespace
 
 void bindSimulation(nb::module_& m) {
+  nb::enum_<PlantModel>(m, "PlantModel", "The model a simulation integrates.")
+      .value("PAPER", PlantModel::kPaper, "the paper's model (docs/model.md): eq. 2.3 and eq. 4.4")
+      .value("PINNED", PlantModel::kPinned, "the pinned beam, the mechanism as built (coopdyn::pinned)");
+
   nb::enum_<IntegrationMethod>(m, "IntegrationMethod", "CVODE's linear multistep family.")
       .value("ADAMS", IntegrationMethod::kAdams, "Adams-Moulton with fixed-point iteration (the default)")
       .value("BDF", IntegrationMethod::kBdf, "BDF with Newton iteration and a dense direct linear solver");
@@ -150,6 +161,10 @@ void bindSimulation(nb::module_& m) {
       .def_ro("torque_work", &SimulationArrays::torque_work, "W_tau = int tau . q_N_dot dt (n,) (J)")
       .def_ro("resistance_work", &SimulationArrays::resistance_work,
               "W_res, the work of rolling resistance (n,) (J)")
+      .def_ro("internal_force", &SimulationArrays::internal_force,
+              "the pinned beam's internal force s (n,) (N, tension positive); 0 for the paper's model")
+      .def_ro("speed_residual", &SimulationArrays::speed_residual,
+              "the pinned beam's speed residual g . nu (n,) (m/s); 0 for the paper's model")
       .def_ro("statistics", &SimulationArrays::statistics);
 
   const char* doc =

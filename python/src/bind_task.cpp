@@ -35,8 +35,8 @@ nb::object scalarOr(const Batch& b, Output<double>& out) {
 
 /// Trajectory::evaluate() at each time, one array per quantity.
 struct TrajectoryArrays {
-  Out t, x, y, theta, v, omega, q, q_dot, qN_dot, qN_ddot, nu, nu_dot, delta, tau, constraint_forces,
-      energy, power, rigid_beam;
+  Out t, x, y, theta, v, omega, q, q_dot, qN_dot, qN_ddot, nu, nu_dot, delta, tau, constraint_forces, energy,
+      power, rigid_beam;
 };
 
 }  // namespace

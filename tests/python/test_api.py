@@ -133,14 +133,17 @@ def test_allocations_pick_the_internal_force():
 
 
 def test_integrator_options_map_every_field_by_keyword():
-    o = coopdyn.IntegratorOptions(method=coopdyn.IntegrationMethod.BDF, relative_tolerance=1e-8,
+    o = coopdyn.IntegratorOptions(model=coopdyn.PlantModel.PINNED, constraint_stabilization=2.0,
+                                  method=coopdyn.IntegrationMethod.BDF, relative_tolerance=1e-8,
                                   absolute_tolerance=1e-9, max_steps=5, max_step=0.1, initial_step=1e-3,
                                   max_order=3, resistance_width=0.0)
-    assert (o.method, o.relative_tolerance, o.absolute_tolerance, o.max_steps, o.max_step, o.initial_step,
-            o.max_order, o.resistance_width) == (coopdyn.IntegrationMethod.BDF, 1e-8, 1e-9, 5, 0.1, 1e-3, 3, 0.0)
+    assert (o.model, o.constraint_stabilization, o.method, o.relative_tolerance, o.absolute_tolerance, o.max_steps,
+            o.max_step, o.initial_step, o.max_order, o.resistance_width) == (
+        coopdyn.PlantModel.PINNED, 2.0, coopdyn.IntegrationMethod.BDF, 1e-8, 1e-9, 5, 0.1, 1e-3, 3, 0.0)
     assert "relative_tolerance=1e-08" in repr(o)
     d = coopdyn.IntegratorOptions()
-    assert (d.method, d.relative_tolerance, d.resistance_width) == (coopdyn.IntegrationMethod.ADAMS, 1e-12, 1e-2)
+    assert (d.model, d.method, d.relative_tolerance, d.resistance_width) == (
+        coopdyn.PlantModel.PAPER, coopdyn.IntegrationMethod.ADAMS, 1e-12, 1e-2)
     with pytest.raises(TypeError, match="unknown option 'rtol'"):
         coopdyn.IntegratorOptions(rtol=1e-8)
 
@@ -150,8 +153,9 @@ def test_exception_hierarchy():
     assert issubclass(coopdyn.IntegratorOptionError, ValueError)
     assert issubclass(coopdyn.TrajectoryError, RuntimeError)
     assert issubclass(coopdyn.IntegratorError, RuntimeError)
+    assert issubclass(coopdyn.InfeasibleStateError, coopdyn.IntegratorOptionError)
     for error in (coopdyn.ParameterError, coopdyn.TrajectoryError, coopdyn.IntegratorError,
-                  coopdyn.IntegratorOptionError):
+                  coopdyn.IntegratorOptionError, coopdyn.InfeasibleStateError):
         assert issubclass(error, coopdyn.Error)
 
 

@@ -128,3 +128,28 @@ def test_simulator_errors():
         coopdyn.simulate(p, lambda t, q, w: np.zeros(4), times, np.zeros(8), v0)
     with pytest.raises(ValueError, match=r"^times: expected a non-empty shape \(n,\)"):
         coopdyn.simulate(p, lambda t, q, w: np.zeros(4), np.zeros((2, 2)), q0, v0)
+
+
+def test_pinned_plant_from_python():
+    """The pinned beam as the plant: its own inverse-dynamics torques along the default task
+    (a feasible tandem motion) keep its speed residual at the integration error, and an
+    infeasible start is refused with InfeasibleStateError."""
+    p = coopdyn.Parameters.defaults()
+    options = coopdyn.IntegratorOptions(model=coopdyn.PlantModel.PINNED)
+    trajectory = coopdyn.Trajectory(p, coopdyn.Task.default(), options.resistance_width)
+    pinned = coopdyn.PinnedModel(p, options.resistance_width)
+
+    def torque(t, q, qN_dot):
+        s = trajectory.evaluate(t)
+        return pinned.inverse_dynamics(s.q[0], s.qN_dot[0], s.qN_ddot[0])
+
+    times = np.linspace(0.0, 2.0, 21)
+    r = coopdyn.simulate(p, torque, times, trajectory.evaluate(0.0).q[0], trajectory.evaluate(0.0).qN_dot[0],
+                         options=options, breakpoints=trajectory.breakpoints)
+    assert np.abs(r.speed_residual).max() < 1e-9
+    assert r.internal_force.shape == times.shape
+    assert np.abs(r.q - trajectory.evaluate(times).q).max() < 1e-6
+    q0 = np.zeros(9)
+    with pytest.raises(coopdyn.InfeasibleStateError) as error:
+        coopdyn.simulate(p, lambda t, q, w: np.zeros(4), times, q0, np.array([4.0, 4.0, 0.0, 0.0]), options=options)
+    assert error.value.residual != 0.0 and isinstance(error.value, ValueError)
