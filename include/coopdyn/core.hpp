@@ -9,3 +9,6 @@
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/core/format.hpp"
+#include "coopdyn/core/validation.hpp"
+#include "coopdyn/core/sin_cos.hpp"

@@ -1,7 +1,10 @@
 #pragma once
 /// @file paper.hpp
-/// @brief Umbrella header of paper/: the paper's model: kinematics D, J, the projected dynamics M_N, C_N, inverse and forward dynamics, lambda, energy, and the generic products they are tested against.
+/// @brief Umbrella header of paper/: the paper's model: theta, the model class PaperModel and its per-state PaperState, kinematics D, J, the projected dynamics M_N, C_N, inverse and forward dynamics, lambda, energy, and the generic products they are tested against.
 
+#include "coopdyn/paper/dynamic_parameters.hpp"
+#include "coopdyn/paper/formation_terms.hpp"
+#include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"

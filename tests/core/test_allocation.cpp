@@ -30,6 +30,21 @@ double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, c
   return static_cast<double>(sum);
 }
 
+// The model class: built outside the guard (construction validates and may
+// throw), every per-state evaluation inside it.
+template <typename S>
+double evaluateModel(const PaperModelT<S>& model, const ConfigurationT<S>& q, const WheelVectorT<S>& u,
+                     const WheelVectorT<S>& a, const WheelVectorT<S>& tau) {
+  NoMalloc guard;
+  const PaperStateT<S> s = model.at(q, u);
+  S sum = s.massMatrix().sum() + s.coriolisMatrix().sum() + s.bias().sum() + s.generalizedForces(tau).sum();
+  sum += s.inverseDynamics(a).sum() + s.inverseDynamics(a, S(0.01)).sum() + s.forwardDynamics(tau).sum() +
+         s.forwardDynamics(tau, S(0.01)).sum();
+  sum += s.constraintForces(a).sum() + s.kineticEnergy() + s.kineticEnergyRate(a);
+  sum += s.regressor(a).sum() + s.referenceRegressor(u, a, S(0.01)).sum();
+  return static_cast<double>(sum);
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", double, float) {
@@ -40,6 +55,18 @@ TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", double
   const WheelVectorT<S> u = rnd.wheelSpeeds().cast<S>(), a = rnd.wheelAccelerations().cast<S>(),
                         tau = rnd.torques().cast<S>();
   CHECK(std::isfinite(evaluateEverything(p, q, u, a, tau)));
+  CHECK(coopdyn_test::eigenAssertionFailures == 0);
+}
+
+TEMPLATE_TEST_CASE("no evaluation of the model class allocates on the heap", "[allocation][model]", double,
+                   float) {
+  using S = TestType;
+  coopdyn_test::RandomModel rnd(62);
+  const PaperModelT<S> model(rnd.parameters().cast<S>());
+  const ConfigurationT<S> q = rnd.configuration().cast<S>();
+  const WheelVectorT<S> u = rnd.wheelSpeeds().cast<S>(), a = rnd.wheelAccelerations().cast<S>(),
+                        tau = rnd.torques().cast<S>();
+  CHECK(std::isfinite(evaluateModel(model, q, u, a, tau)));
   CHECK(coopdyn_test::eigenAssertionFailures == 0);
 }
 

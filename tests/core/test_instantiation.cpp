@@ -9,8 +9,13 @@ namespace coopdyn {
 // Core.
 template struct ParametersT<double>;
 template struct ParametersT<float>;
-template struct FormationTerms<double>;
-template struct FormationTerms<float>;
+template struct FormationTermsT<double>;
+template struct FormationTermsT<float>;
+// The paper's model class.
+template class PaperModelT<double>;
+template class PaperModelT<float>;
+template class PaperStateT<double>;
+template class PaperStateT<float>;
 // The paper's task (float and autodiff in tests/task).
 template class VelocityProfileT<double>;
 template class PathT<double>;

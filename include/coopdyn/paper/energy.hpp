@@ -4,7 +4,7 @@
 /// torques and of rolling resistance (eq. 3.8, 4.4).
 
 #include "coopdyn/core/parameters.hpp"
-#include "coopdyn/paper/projected_dynamics.hpp"
+#include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/types.hpp"
@@ -15,8 +15,7 @@ namespace coopdyn {
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 Scalar projectedKineticEnergy(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                               const Eigen::MatrixBase<DerivedV>& qN_dot) {
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  return nu.dot(robotInertia(p, FormationTerms<Scalar>(p, q)) * nu) / Scalar(2);
+  return PaperModelT<Scalar>::unchecked(p).at(q, qN_dot).kineticEnergy();
 }
 
 /// dE/dt (W) along a motion (q, q_N_dot, q_N_ddot):
@@ -26,10 +25,7 @@ template <typename Scalar, typename DerivedQ, typename DerivedV, typename Derive
 Scalar kineticEnergyRate(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                          const Eigen::MatrixBase<DerivedV>& qN_dot,
                          const Eigen::MatrixBase<DerivedA>& qN_ddot) {
-  const FormationTerms<Scalar> terms(p, q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  const WheelVectorT<Scalar> nu_dot = robotVelocities(p, qN_ddot);
-  return nu.dot(robotInertia(p, terms) * nu_dot + robotBias(terms, nu));
+  return PaperModelT<Scalar>::unchecked(p).at(q, qN_dot).kineticEnergyRate(qN_ddot);
 }
 
 /// Power of the driving torques, tau . q_N_dot (W).

@@ -3,7 +3,7 @@
 /// @brief Inverse dynamics: the four wheel torques of a motion (eq. 4.4).
 
 #include "coopdyn/core/parameters.hpp"
-#include "coopdyn/paper/projected_dynamics.hpp"
+#include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/types.hpp"
@@ -24,11 +24,7 @@ WheelVectorT<Scalar> inverseDynamics(const ParametersT<Scalar>& p,
                                      const Eigen::MatrixBase<DerivedV>& qN_dot,
                                      const Eigen::MatrixBase<DerivedA>& qN_ddot,
                                      const Scalar& width = Scalar(0)) {
-  const FormationTerms<Scalar> terms(p, q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  const WheelVectorT<Scalar> nu_dot = robotVelocities(p, qN_ddot);
-  const WheelVectorT<Scalar> f = robotInertia(p, terms) * nu_dot + robotBias(terms, nu);
-  return wheelForces(p, f) + rollingResistanceTorque(p, qN_dot, width);
+  return PaperModelT<Scalar>::unchecked(p).at(q, qN_dot).inverseDynamics(qN_ddot, width);
 }
 
 }  // namespace coopdyn

@@ -1,0 +1,101 @@
+#pragma once
+/// @file sin_cos.hpp
+/// @brief sin and cos of one angle together: sinCos(x, s, c).
+///
+/// For double, a table and a short polynomial instead of the C library's
+/// sin and cos: x = n h + r with h = 2 pi/128 and |r| <= h/2 (Cody-Waite
+/// reduction with h split in three parts, exact for |n| < 2^20), then
+/// sin x = S_n cos r + C_n sin r and cos x = C_n cos r - S_n sin r with S_n,
+/// C_n from a table of sin(2 pi k/128) rounded to nearest, and sin r, cos r
+/// by their Taylor series to r^7 and r^8 (the first omitted terms are below
+/// 1e-20 for |r| <= pi/128). Beyond |x| = 4.9e4 rad, and for a NaN or an
+/// infinity, it calls std::sin and std::cos. tests/core/test_sin_cos.cpp
+/// bounds the difference to std::sin and std::cos (absolute, 2 ulp of 1).
+/// Every other scalar (float, Eigen's AutoDiffScalar) uses sin and cos found
+/// by argument-dependent lookup.
+
+#include <cmath>
+#include <cstdint>
+
+namespace coopdyn {
+
+namespace detail {
+
+/// sin(2 pi k / 128), k = 0..127, each rounded to the nearest double.
+alignas(64) inline constexpr double kSinTable[128] = {
+    0.0, 0.049067674327418015, 0.0980171403295606, 0.14673047445536175,
+    0.19509032201612828, 0.2429801799032639, 0.2902846772544624, 0.33688985339222005,
+    0.3826834323650898, 0.4275550934302821, 0.47139673682599764, 0.5141027441932218,
+    0.5555702330196022, 0.5956993044924334, 0.6343932841636455, 0.6715589548470184,
+    0.7071067811865476, 0.7409511253549591, 0.773010453362737, 0.8032075314806449,
+    0.8314696123025452, 0.8577286100002721, 0.881921264348355, 0.9039892931234433,
+    0.9238795325112867, 0.9415440651830208, 0.9569403357322088, 0.970031253194544,
+    0.9807852804032304, 0.989176509964781, 0.9951847266721969, 0.9987954562051724,
+    1.0, 0.9987954562051724, 0.9951847266721969, 0.989176509964781,
+    0.9807852804032304, 0.970031253194544, 0.9569403357322088, 0.9415440651830208,
+    0.9238795325112867, 0.9039892931234433, 0.881921264348355, 0.8577286100002721,
+    0.8314696123025452, 0.8032075314806449, 0.773010453362737, 0.7409511253549591,
+    0.7071067811865476, 0.6715589548470184, 0.6343932841636455, 0.5956993044924334,
+    0.5555702330196022, 0.5141027441932218, 0.47139673682599764, 0.4275550934302821,
+    0.3826834323650898, 0.33688985339222005, 0.2902846772544624, 0.2429801799032639,
+    0.19509032201612828, 0.14673047445536175, 0.0980171403295606, 0.049067674327418015,
+    1.1419936994248699e-61, -0.049067674327418015, -0.0980171403295606, -0.14673047445536175,
+    -0.19509032201612828, -0.2429801799032639, -0.2902846772544624, -0.33688985339222005,
+    -0.3826834323650898, -0.4275550934302821, -0.47139673682599764, -0.5141027441932218,
+    -0.5555702330196022, -0.5956993044924334, -0.6343932841636455, -0.6715589548470184,
+    -0.7071067811865476, -0.7409511253549591, -0.773010453362737, -0.8032075314806449,
+    -0.8314696123025452, -0.8577286100002721, -0.881921264348355, -0.9039892931234433,
+    -0.9238795325112867, -0.9415440651830208, -0.9569403357322088, -0.970031253194544,
+    -0.9807852804032304, -0.989176509964781, -0.9951847266721969, -0.9987954562051724,
+    -1.0, -0.9987954562051724, -0.9951847266721969, -0.989176509964781,
+    -0.9807852804032304, -0.970031253194544, -0.9569403357322088, -0.9415440651830208,
+    -0.9238795325112867, -0.9039892931234433, -0.881921264348355, -0.8577286100002721,
+    -0.8314696123025452, -0.8032075314806449, -0.773010453362737, -0.7409511253549591,
+    -0.7071067811865476, -0.6715589548470184, -0.6343932841636455, -0.5956993044924334,
+    -0.5555702330196022, -0.5141027441932218, -0.47139673682599764, -0.4275550934302821,
+    -0.3826834323650898, -0.33688985339222005, -0.2902846772544624, -0.2429801799032639,
+    -0.19509032201612828, -0.14673047445536175, -0.0980171403295606, -0.049067674327418015,
+};
+
+}  // namespace detail
+
+/// s = sin(x), c = cos(x) for any scalar with sin and cos (ADL).
+template <typename Scalar>
+inline void sinCos(const Scalar& x, Scalar& s, Scalar& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+
+/// s = sin(x), c = cos(x) for double, by the table of this header.
+/// Allocation-free, no branch on the angle's value below |x| = 4.9e4 rad.
+inline void sinCos(const double& x, double& s, double& c) noexcept {
+  constexpr double kInverseStep = 20.371832715762604;  // 128 / (2 pi)
+  // The step 2 pi/128 as P1 + P2 + P3: P1 and P2 carry 32 significant bits,
+  // so n P1 and n P2 are exact for |n| < 2^21.
+  constexpr double kP1 = 0.049087385210441425;
+  constexpr double kP2 = 1.8990939082199894e-12;
+  constexpr double kP3 = 6.319582027487346e-23;
+  constexpr double kLimit = 4.9e4;               // |n| <= 1e6 < 2^20
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  if (!(std::abs(x) <= kLimit)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double n = (x * kInverseStep + kRound) - kRound;
+  const double r = ((x - n * kP1) - n * kP2) - n * kP3;
+  const unsigned k = static_cast<unsigned>(static_cast<std::int32_t>(n));
+  const double sn = detail::kSinTable[k & 127u];
+  const double cn = detail::kSinTable[(k + 32u) & 127u];  // cos(a) = sin(a + pi/2)
+  const double z = r * r;
+  // sin r = r + r^3 (-1/6 + z/120 - z^2/5040); cos r = 1 + cm,
+  // cm = z (-1/2 + z/24 - z^2/720 + z^3/40320).
+  const double sr = r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 - z * (1.0 / 5040.0)));
+  const double cm = z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+  s = sn + (sn * cm + cn * sr);
+  c = cn + (cn * cm - sn * sr);
+}
+
+}  // namespace coopdyn

@@ -1,0 +1,380 @@
+#pragma once
+/// @file paper_model.hpp
+/// @brief The paper's model as a model you hold, in the style of Pinocchio's
+/// Model/Data split: PaperModelT is built once from the parameters (validated
+/// once; it keeps theta and the constants of T), and PaperStateT is one
+/// evaluation at (q, q_N_dot) that computes the shared terms once (the two
+/// sin/cos pairs, nu = T q_N_dot, K(q), the bias C_nu nu); M_N, C_N, the
+/// bias, the inverse and forward dynamics, lambda, the energy and the
+/// regressor read them.
+///
+///     const coopdyn::PaperModel model(p);                  // validates p, throws ParameterError
+///     const coopdyn::PaperState s = model.at(q, qN_dot);   // one evaluation per state
+///     const coopdyn::WheelVector tau = s.inverseDynamics(qN_ddot);
+///     const coopdyn::WheelMatrix M_N = s.massMatrix();
+///
+/// The free functions (projectedMassMatrix(p, q), inverseDynamics(p, ...),
+/// ...) are one-line wrappers over these classes.
+///
+/// Evaluation is fixed-size and allocation-free; for double and float it is
+/// noexcept. A PaperStateT refers to its model: it must not outlive it.
+///
+/// The same shape is meant for other models of the formation (e.g. the
+/// pinned beam): a ModelT<Scalar> built once from ParametersT (validated,
+/// derived constants kept, cast<>()), with at(q, qN_dot) returning a StateT
+/// whose members have these names and signatures (massMatrix(),
+/// coriolisMatrix(), bias(), inverseDynamics(qN_ddot, width),
+/// forwardDynamics(tau, width), constraintForces(qN_ddot), kineticEnergy(),
+/// ...) wherever the physics gives the quantity.
+
+#include <type_traits>
+
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/sin_cos.hpp"
+#include "coopdyn/core/types.hpp"
+#include "coopdyn/paper/dynamic_parameters.hpp"
+#include "coopdyn/paper/formation_terms.hpp"
+
+namespace coopdyn {
+
+template <typename Scalar>
+class PaperStateT;
+
+/// The paper's model (docs/model.md) for one set of parameters.
+template <typename Scalar>
+class PaperModelT {
+ public:
+  /// True when evaluation cannot throw (double, float).
+  static constexpr bool kNoThrow = std::is_floating_point<Scalar>::value;
+
+  /// Validates p (ParametersT::validate(): throws ParameterError naming the
+  /// field) and keeps theta and the constants of T.
+  explicit PaperModelT(const ParametersT<Scalar>& p) : PaperModelT(p, Unchecked{}) { p.validate(); }
+
+  /// Without validation: for parameters the caller has validated, and for the
+  /// free functions, which are evaluation paths and never throw.
+  static PaperModelT unchecked(const ParametersT<Scalar>& p) noexcept(kNoThrow) {
+    return PaperModelT(p, Unchecked{});
+  }
+
+  /// The same model in another scalar (e.g. an AutoDiffScalar), unchecked:
+  /// this one was validated (or made unchecked) already.
+  template <typename NewScalar>
+  PaperModelT<NewScalar> cast() const {
+    return PaperModelT<NewScalar>::unchecked(p_.template cast<NewScalar>());
+  }
+
+  /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
+  template <typename DerivedQ, typename DerivedV>
+  PaperStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& qN_dot) const
+      noexcept(kNoThrow) {
+    return PaperStateT<Scalar>(*this, q, qN_dot);
+  }
+
+  const ParametersT<Scalar>& parameters() const noexcept { return p_; }
+  /// theta (10, dynamic_parameters.hpp): what K, C_nu, lambda and Y read.
+  const DynamicParametersT<Scalar>& theta() const noexcept { return theta_; }
+
+  /// nu = T q_N_dot (4): [v_1 (m/s), omega_1 (rad/s), v_2, omega_2] (robot_velocities.hpp).
+  template <typename Derived>
+  WheelVectorT<Scalar> robotVelocities(const Eigen::MatrixBase<Derived>& qN_dot) const noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
+    WheelVectorT<Scalar> nu;
+    nu << rho_ * (qN_dot(0) + qN_dot(1)), kappa_ * (qN_dot(0) - qN_dot(1)), rho_ * (qN_dot(2) + qN_dot(3)),
+        kappa_ * (qN_dot(2) - qN_dot(3));
+    return nu;
+  }
+  /// q_N_dot = T^-1 nu (4, rad/s).
+  template <typename Derived>
+  WheelVectorT<Scalar> wheelSpeeds(const Eigen::MatrixBase<Derived>& nu) const noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
+    const Scalar v1 = nu(0) * inverseR_, w1 = nu(1) * l1OverR_, v2 = nu(2) * inverseR_, w2 = nu(3) * l1OverR_;
+    WheelVectorT<Scalar> w;
+    w << v1 + w1, v1 - w1, v2 + w2, v2 - w2;
+    return w;
+  }
+  /// g = T^T f (4, N m): wheel torques of robot-space forces [F_1 (N), Gamma_1 (N m), F_2, Gamma_2].
+  template <typename Derived>
+  WheelVectorT<Scalar> wheelForces(const Eigen::MatrixBase<Derived>& f) const noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
+    const Scalar F1 = rho_ * f(0), G1 = kappa_ * f(1), F2 = rho_ * f(2), G2 = kappa_ * f(3);
+    WheelVectorT<Scalar> g;
+    g << F1 + G1, F1 - G1, F2 + G2, F2 - G2;
+    return g;
+  }
+  /// f = T^-T g (4): robot-space forces of wheel torques g.
+  template <typename Derived>
+  WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
+    WheelVectorT<Scalar> f;
+    f << (g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_, (g(2) + g(3)) * inverseR_, (g(2) - g(3)) * l1OverR_;
+    return f;
+  }
+  /// T^T X T (4x4) for a robot-space matrix X (K to M_N, C_nu to C_N), per 2x2 block.
+  WheelMatrixT<Scalar> wheelSpaceMatrix(const WheelMatrixT<Scalar>& X) const noexcept(kNoThrow) {
+    const Scalar rr = rho_ * rho_, rk = rho_ * kappa_, kk = kappa_ * kappa_;
+    WheelMatrixT<Scalar> W;
+    for (int j = 0; j < 2; ++j) {
+      for (int k = 0; k < 2; ++k) {
+        // Block [[A, B], [C, E]] of X between robot j (rows) and robot k (columns).
+        const Scalar A = X(2 * j, 2 * k), B = X(2 * j, 2 * k + 1);
+        const Scalar C = X(2 * j + 1, 2 * k), E = X(2 * j + 1, 2 * k + 1);
+        W(2 * j, 2 * k) = rr * A + rk * (B + C) + kk * E;
+        W(2 * j, 2 * k + 1) = rr * A - rk * (B - C) - kk * E;
+        W(2 * j + 1, 2 * k) = rr * A + rk * (B - C) - kk * E;
+        W(2 * j + 1, 2 * k + 1) = rr * A - rk * (B + C) + kk * E;
+      }
+    }
+    return W;
+  }
+  /// The rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m),
+  /// or with tanh(alpha_ij_dot / width) for width > 0 (rolling_resistance.hpp).
+  template <typename Derived>
+  WheelVectorT<Scalar> resistanceTorque(const Eigen::MatrixBase<Derived>& qN_dot, const Scalar& width) const
+      noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
+    WheelVectorT<Scalar> R;
+    for (int i = 0; i < kNumWheels; ++i) {
+      R(i) = theta_(kThetaResistance11 + i) * resistanceDirection(Scalar(qN_dot(i)), width);
+    }
+    return R;
+  }
+  /// l1 (m), which lambda's back-substitution reads besides theta.
+  const Scalar& l1() const noexcept { return p_.l1; }
+
+ private:
+  template <typename>
+  friend class PaperModelT;
+  struct Unchecked {};
+  PaperModelT(const ParametersT<Scalar>& p, Unchecked) noexcept(kNoThrow)
+      : p_(p),
+        theta_(dynamicParameters(p)),
+        rho_(p.r / Scalar(2)),
+        kappa_(p.r / (Scalar(2) * p.l1)),
+        inverseR_(Scalar(1) / p.r),
+        l1OverR_(p.l1 / p.r) {}
+
+  ParametersT<Scalar> p_;
+  DynamicParametersT<Scalar> theta_;
+  Scalar rho_;       // r/2
+  Scalar kappa_;     // r/(2 l1)
+  Scalar inverseR_;  // 1/r
+  Scalar l1OverR_;   // l1/r
+};
+
+/// One evaluation of the paper's model at (q, q_N_dot): the shared terms are
+/// computed once, on construction (PaperModelT::at()).
+template <typename Scalar>
+class PaperStateT {
+ public:
+  static constexpr bool kNoThrow = PaperModelT<Scalar>::kNoThrow;
+
+  template <typename DerivedQ, typename DerivedV>
+  PaperStateT(const PaperModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+              const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+      : model_(&model),
+        terms_(model.theta(), q),
+        phi_(q(kPhi)),
+        qN_dot_(qN_dot),
+        nu_(model.robotVelocities(qN_dot)),
+        K_(coopdyn::robotInertia(model.theta(), terms_)),
+        h_(coopdyn::robotBias(terms_, nu_)) {}
+
+  const PaperModelT<Scalar>& model() const noexcept { return *model_; }
+  /// The shared trigonometric terms (formation_terms.hpp).
+  const FormationTermsT<Scalar>& terms() const noexcept { return terms_; }
+  /// q_N_dot (4, rad/s).
+  const WheelVectorT<Scalar>& qN_dot() const noexcept { return qN_dot_; }
+  /// nu = T q_N_dot (4).
+  const WheelVectorT<Scalar>& robotVelocities() const noexcept { return nu_; }
+  /// K(q) (4x4, SPD): M_N = T^T K T.
+  const WheelMatrixT<Scalar>& robotInertia() const noexcept { return K_; }
+  /// C_nu nu (4): the bias in robot velocities.
+  const WheelVectorT<Scalar>& robotBias() const noexcept { return h_; }
+
+  /// M_N(q) = D^T M D (4x4, symmetric positive definite), eq. 4.3.
+  WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) { return model_->wheelSpaceMatrix(K_); }
+
+  /// C_N(q, q_N_dot) = D^T (M D_dot + C D) (4x4), eq. 4.3; M_N_dot - 2 C_N
+  /// is skew-symmetric (eq. 4.5).
+  WheelMatrixT<Scalar> coriolisMatrix() const noexcept(kNoThrow) {
+    return model_->wheelSpaceMatrix(coopdyn::robotCoriolis(terms_, nu_));
+  }
+
+  /// The bias C_N(q, q_N_dot) q_N_dot (4, N m), eq. 4.4.
+  WheelVectorT<Scalar> bias() const noexcept(kNoThrow) { return model_->wheelForces(h_); }
+
+  /// Q_N = tau - N f sign(q_N_dot) (4, N m), eq. 4.3.
+  /// @param tau wheel driving torques M_ij (4, N m)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedT>
+  WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau, const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedT, 4);
+    return tau - model_->resistanceTorque(qN_dot_, width);
+  }
+
+  /// Wheel torques tau (4, N m) of eq. 4.4, M_N q_N_ddot + C_N q_N_dot = Q_N:
+  /// tau = T^T (K T q_N_ddot + C_nu nu) + N f sign(q_N_dot).
+  /// @param qN_ddot wheel accelerations (4, rad/s^2)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedA>
+  WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                       const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+    const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
+    const WheelVectorT<Scalar> f = K_ * nu_dot + h_;
+    return model_->wheelForces(f) + model_->resistanceTorque(qN_dot_, width);
+  }
+
+  /// Wheel accelerations q_N_ddot (4, rad/s^2) under torques tau, eq. 4.4:
+  /// K nu_dot = T^-T Q_N - C_nu nu by block elimination
+  /// (solveRobotInertia()), q_N_ddot = T^-1 nu_dot. Parameters must be valid
+  /// (PaperModelT's constructor), which makes K positive definite.
+  /// @param tau wheel driving torques M_ij (4, N m)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedT>
+  WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau, const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
+    const WheelVectorT<Scalar> rhs = model_->robotForces(generalizedForces(tau, width)) - h_;
+    // nu_dot is evaluated once, then mapped back.
+    const WheelVectorT<Scalar> nu_dot = solveRobotInertia(K_, rhs);
+    return model_->wheelSpeeds(nu_dot);
+  }
+
+  /// lambda (5) of eq. 3.13, M q_ddot + C q_dot = Q + J^T lambda, along the
+  /// motion q_dot = D q_N_dot, q_ddot = D q_N_ddot + D_dot q_N_dot (eq. 4.1):
+  /// the five rows x_M, y_M, phi, beta_1, beta_2 of eq. 3.13 (where Q is
+  /// zero) written out and back-substituted through the unit-triangular J^T
+  /// (constraint_forces.hpp says what each lambda_k is). Takes one more
+  /// sin/cos pair, that of phi: beta_j = phi - (phi - beta_j).
+  /// @param qN_ddot wheel accelerations (4, rad/s^2)
+  template <typename DerivedA>
+  ConstraintVectorT<Scalar> constraintForces(const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+    const FormationTermsT<Scalar>& t = terms_;
+    const DynamicParametersT<Scalar>& theta = model_->theta();
+    Scalar sp, cp;
+    sinCos(phi_, sp, cp);
+    const Scalar s1 = sp * t.cos1 - cp * t.sin1, c1 = cp * t.cos1 + sp * t.sin1;  // of beta_1
+    const Scalar s2 = sp * t.cos2 - cp * t.sin2, c2 = cp * t.cos2 + sp * t.sin2;  // of beta_2
+    const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
+    const Scalar v1 = nu_(0), w1 = nu_(1), v2 = nu_(2), w2 = nu_(3);
+    const Scalar half(0.5), four(4);
+
+    // The rows x_M, y_M, phi of q_ddot (eq. 4.1) and phi_dot; beta_j_ddot = omega_j_dot.
+    const Scalar xdd = half * (nu_dot(0) * c1 - v1 * w1 * s1 + nu_dot(2) * c2 - v2 * w2 * s2);
+    const Scalar ydd = half * (nu_dot(0) * s1 + v1 * w1 * c1 + nu_dot(2) * s2 + v2 * w2 * c2);
+    const Scalar phid = half * (w1 + w2);
+    const Scalar phidd = half * (nu_dot(1) + nu_dot(3));
+
+    // The diagonal of M (generalized_dynamics.hpp) in those rows, in theta:
+    // m0 + 2 m1 + 4 m11, I0z + l^2 (m1/2 + m11), and a robot's yaw inertia
+    // about A_j without the wheels' spin.
+    const Scalar mass = four * theta(kThetaHalfMass);
+    const Scalar beamInertia = four * theta(kThetaBeam);
+    const Scalar headingInertia = theta(kThetaHeading) - theta(kThetaSpin) * model_->l1() * model_->l1();
+
+    // Rows x_M, y_M, phi, beta_1, beta_2 of M q_ddot + C q_dot (eq. 3.13).
+    const Scalar rx = mass * xdd + t.mu * (s1 * nu_dot(1) + s2 * nu_dot(3)) + t.mu * (c1 * w1 * w1 + c2 * w2 * w2);
+    const Scalar ry = mass * ydd - t.mu * (c1 * nu_dot(1) + c2 * nu_dot(3)) + t.mu * (s1 * w1 * w1 + s2 * w2 * w2);
+    const Scalar rphi = beamInertia * phidd - t.aCos * nu_dot(1) + t.bCos * nu_dot(3) - t.a * w1 * w1 + t.b * w2 * w2;
+    const Scalar rb1 = t.mu * (s1 * xdd - c1 * ydd) - t.aCos * phidd + headingInertia * nu_dot(1) + t.a * phid * phid;
+    const Scalar rb2 = t.mu * (s2 * xdd - c2 * ydd) + t.bCos * phidd + headingInertia * nu_dot(3) - t.b * phid * phid;
+
+    // Back-substitution through the unit-triangular rows of J^T.
+    const Scalar hl1 = half * model_->l1();
+    ConstraintVectorT<Scalar> lambda;
+    lambda(0) = rx;
+    lambda(1) = ry;
+    lambda(2) = rphi;
+    lambda(3) = rb1 - hl1 * (c1 * rx + s1 * ry) + half * rphi;
+    lambda(4) = rb2 - hl1 * (c2 * rx + s2 * ry) + half * rphi;
+    return lambda;
+  }
+
+  /// E = q_N_dot^T M_N q_N_dot / 2 = nu^T K nu / 2 (J): eq. 3.8 on the constraints.
+  Scalar kineticEnergy() const noexcept(kNoThrow) { return nu_.dot(K_ * nu_) / Scalar(2); }
+
+  /// dE/dt (W) along (q, q_N_dot, q_N_ddot): q_N_dot^T (M_N q_N_ddot + C_N q_N_dot),
+  /// the rate of kineticEnergy() because q_N_dot^T (M_N_dot - 2 C_N) q_N_dot = 0 (eq. 4.5).
+  template <typename DerivedA>
+  Scalar kineticEnergyRate(const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+    return nu_.dot(K_ * model_->robotVelocities(qN_ddot) + h_);
+  }
+
+  /// The reference-form regressor Y (4x10, N m per unit of theta):
+  /// Y theta = M_N(q) q_Nr_ddot + C_N(q, q_N_dot) q_Nr_dot + N f sign(q_N_dot)
+  /// (eq. 4.3, 4.4 with the reference velocity in the Coriolis term's second
+  /// slot, as the Slotine-Li controller needs). Column k is
+  /// T^T (dK/dtheta_k nu_r_dot + dC_nu/dtheta_k nu_r) (control/regressor.hpp).
+  /// @param qNr_dot reference wheel speeds (4, rad/s)
+  /// @param qNr_ddot reference wheel accelerations (4, rad/s^2)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedR, typename DerivedA>
+  RegressorT<Scalar> referenceRegressor(const Eigen::MatrixBase<DerivedR>& qNr_dot,
+                                        const Eigen::MatrixBase<DerivedA>& qNr_ddot,
+                                        const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedR, 4);
+    EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedA, 4);
+    const FormationTermsT<Scalar>& t = terms_;
+    const WheelVectorT<Scalar> nr = model_->robotVelocities(qNr_dot);
+    const WheelVectorT<Scalar> nd = model_->robotVelocities(qNr_ddot);
+    const Scalar w1 = nu_(1), w2 = nu_(3);
+    const Scalar s1 = t.sin1, c1 = t.cos1, s2 = t.sin2, c2 = t.cos2, sD = t.sinDelta, cD = t.cosDelta;
+    const Scalar half(0.5), quarter(0.25), zero(0);
+
+    // Robot-space regressor: rows F_1, Gamma_1, F_2, Gamma_2; columns theta 0..5.
+    Eigen::Matrix<Scalar, 4, 6> Yr;
+    // halfMass: translation of both robots (K00, K22, K02) and the
+    // sin(beta_1 - beta_2) Coriolis coupling.
+    Yr.col(kThetaHalfMass) << nd(0) + cD * nd(2) + sD * w2 * nr(2), zero, cD * nd(0) + nd(2) - sD * w1 * nr(0),
+        zero;
+    // spin: the wheels' reflected inertia in each robot's translation.
+    Yr.col(kThetaSpin) << nd(0), zero, nd(2), zero;
+    // mu = m1 l2: the frames' offset mass centres.
+    Yr.col(kThetaMu) << -half * sD * nd(3) + half * w1 * nr(1) + half * w2 * cD * nr(3),
+        half * sD * nd(2) - half * w1 * nr(0) - half * w2 * cD * nr(2),
+        half * sD * nd(1) + half * w1 * cD * nr(1) + half * w2 * nr(3),
+        -half * sD * nd(0) - half * w1 * cD * nr(0) - half * w2 * nr(2);
+    // muL = m1 l2 l / 2: the paper's a, b and their cosine counterparts.
+    Yr.col(kThetaMuL) << zero,
+        -c1 * nd(1) + half * (c2 - c1) * nd(3) - quarter * s1 * (w1 - w2) * nr(1) +
+            (quarter * s1 * (w1 + w2) + half * s2 * w2) * nr(3),
+        zero,
+        half * (c2 - c1) * nd(1) + c2 * nd(3) - (half * s1 * w1 + quarter * s2 * (w1 + w2)) * nr(1) -
+            quarter * s2 * (w1 - w2) * nr(3);
+    // beam: rotation about M, shared by both yaw rates.
+    Yr.col(kThetaBeam) << zero, nd(1) + nd(3), zero, nd(1) + nd(3);
+    // heading: each robot's own yaw inertia.
+    Yr.col(kThetaHeading) << zero, nd(1), zero, nd(3);
+
+    RegressorT<Scalar> Y = RegressorT<Scalar>::Zero();
+    for (int k = 0; k < 6; ++k) Y.col(k) = model_->wheelForces(Yr.col(k));
+    for (int i = 0; i < kNumWheels; ++i) {
+      Y(i, kThetaResistance11 + i) = resistanceDirection(Scalar(qN_dot_(i)), width);
+    }
+    return Y;
+  }
+
+  /// The inverse-dynamics regressor Y(q, q_N_dot, q_N_ddot) (4x10):
+  /// Y theta = tau of inverseDynamics(qN_ddot, width), eq. 4.4.
+  template <typename DerivedA>
+  RegressorT<Scalar> regressor(const Eigen::MatrixBase<DerivedA>& qN_ddot, const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
+    return referenceRegressor(qN_dot_, qN_ddot, width);
+  }
+
+ private:
+  const PaperModelT<Scalar>* model_;
+  FormationTermsT<Scalar> terms_;
+  Scalar phi_;
+  WheelVectorT<Scalar> qN_dot_;
+  WheelVectorT<Scalar> nu_;
+  WheelMatrixT<Scalar> K_;
+  WheelVectorT<Scalar> h_;
+};
+
+using PaperModel = PaperModelT<double>;
+using PaperState = PaperStateT<double>;
+
+}  // namespace coopdyn
