@@ -23,6 +23,8 @@
 #include "coopdyn/core/generalized_dynamics.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
+#include "coopdyn/paper/paper_model.hpp"
+#include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
 #include "coopdyn/paper/reference_dynamics.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
@@ -46,6 +48,21 @@ namespace fix = coopdyn_bench::fixed;
 
 const coopdyn::Parameters& params() { return coopdyn_bench::benchParameters(); }
 
+/// The model class, built (and validated) once, as a control loop holds it.
+const coopdyn::PaperModel& model() {
+  static const coopdyn::PaperModel m(params());
+  return m;
+}
+
+/// Everything a controller reads at one state.
+struct Everything {
+  WheelMatrix MN;
+  WheelVector bias;
+  WheelVector tau;
+  ConstraintVector lambda;
+  double energy;
+};
+
 void registerCore() {
   using coopdyn_bench::add;
   const coopdyn::Parameters& p = params();
@@ -57,6 +74,14 @@ void registerCore() {
   add("sincos/2_pairs", [](const State& s) -> double {
     const double a = s.q(2) - s.q(3), b = s.q(2) - s.q(6);
     return std::sin(a) * std::cos(b) + std::cos(a) * std::sin(b);
+  });
+  add("sincos/2_pairs_table", [](const State& s) -> double {
+    // coopdyn::sinCos (core/sin_cos.hpp), what FormationTermsT uses for double.
+    const double a = s.q(2) - s.q(3), b = s.q(2) - s.q(6);
+    double sa, ca, sb, cb;
+    coopdyn::sinCos(a, sa, ca);
+    coopdyn::sinCos(b, sb, cb);
+    return sa * cb + ca * sb;
   });
   add("FormationTerms/closed_form", [&p](const State& s) -> double {
     const coopdyn::FormationTerms<double> t(p, s.q);
@@ -142,6 +167,37 @@ void registerCore() {
       [&p](const State& s) -> double { return fix::kineticEnergy(p, s.q, s.qN_dot); });
 }
 
+
+// The model class (paper_model.hpp): model built once, one PaperState per
+// state; and everything a controller reads at one state, through the class
+// and as the sum of the free-function calls.
+void registerModel() {
+  using coopdyn_bench::add;
+  const coopdyn::Parameters& p = params();
+  const coopdyn::PaperModel& m = model();
+  add("M_N/model_class", [&m](const State& s) -> WheelMatrix { return m.at(s.q, s.qN_dot).massMatrix(); });
+  add("C_N/model_class", [&m](const State& s) -> WheelMatrix { return m.at(s.q, s.qN_dot).coriolisMatrix(); });
+  add("C_N_qN_dot/model_class", [&m](const State& s) -> WheelVector { return m.at(s.q, s.qN_dot).bias(); });
+  add("inverse_dynamics/model_class",
+      [&m](const State& s) -> WheelVector { return m.at(s.q, s.qN_dot).inverseDynamics(s.qN_ddot); });
+  add("forward_dynamics/model_class",
+      [&m](const State& s) -> WheelVector { return m.at(s.q, s.qN_dot).forwardDynamics(s.tau); });
+  add("lambda/model_class",
+      [&m](const State& s) -> ConstraintVector { return m.at(s.q, s.qN_dot).constraintForces(s.qN_ddot); });
+  add("energy/model_class", [&m](const State& s) -> double { return m.at(s.q, s.qN_dot).kineticEnergy(); });
+  add("everything/model_class", [&m](const State& s) -> Everything {
+    const coopdyn::PaperState st = m.at(s.q, s.qN_dot);
+    return {st.massMatrix(), st.bias(), st.inverseDynamics(s.qN_ddot), st.constraintForces(s.qN_ddot),
+            st.kineticEnergy()};
+  });
+  add("everything/closed_form", [&p](const State& s) -> Everything {
+    return {coopdyn::projectedMassMatrix(p, s.q), coopdyn::projectedBias(p, s.q, s.qN_dot),
+            coopdyn::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot),
+            coopdyn::constraintForces(p, s.q, s.qN_dot, s.qN_ddot),
+            coopdyn::projectedKineticEnergy(p, s.q, s.qN_dot)};
+  });
+}
+
 // Every variant against the closed form on the first states; a relative
 // error above 1e-10 means a benchmark would time a wrong formula.
 bool checkCore() {
@@ -180,6 +236,14 @@ bool checkCore() {
     const double E = coopdyn::projectedKineticEnergy(p, s.q, s.qN_dot);
     check.scalar("energy dynamic", dyn::kineticEnergy(p, s.qX, s.qN_dotX), E);
     check.scalar("energy fixed", fix::kineticEnergy(p, s.q, s.qN_dot), E);
+    const coopdyn::PaperState st = model().at(s.q, s.qN_dot);
+    check("M_N model class", st.massMatrix(), MN);
+    check("C_N model class", st.coriolisMatrix(), CN);
+    check("C_N q_N_dot model class", st.bias(), h);
+    check("inverse dynamics model class", st.inverseDynamics(s.qN_ddot), tau);
+    check("forward dynamics model class", st.forwardDynamics(s.tau), acc);
+    check("lambda model class", st.constraintForces(s.qN_ddot), lambda);
+    check.scalar("energy model class", st.kineticEnergy(), E);
   }
   return check.ok();
 }
@@ -217,6 +281,7 @@ int main(int argc, char** argv) {
 
   bool ok = checkCore();
   registerCore();
+  registerModel();
 #ifdef COOPDYN_BENCH_HAVE_PINOCCHIO
   ok = coopdyn_bench::checkPinocchio() && ok;
   coopdyn_bench::registerPinocchio();

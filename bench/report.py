@@ -34,7 +34,7 @@ LABELS = {
 
 
 # The variants the main table shows; any other goes to a later table.
-MAIN_VARIANTS = ("closed_form", "generic_dynamic", "generic_fixed", "pinocchio", "pinocchio_rnea")
+MAIN_VARIANTS = ("closed_form", "model_class", "generic_dynamic", "generic_fixed", "pinocchio", "pinocchio_rnea")
 
 # The controller designer's evaluations (bench_control.cpp), with variants
 # of their own; the first of REFERENCE_VARIANTS present is the row's reference.
@@ -137,14 +137,16 @@ def main(argv):
         out.append("")
         out.append("  !!!!! WARNING: NOT A RELEASE BUILD (%s): THESE TIMINGS SAY NOTHING ABOUT COOPDYN !!!!!" % build)
     out.append("")
-    header = ["evaluation", "closed form", "generic dynamic", "generic fixed", "Pinocchio",
-              "dyn : closed", "fixed : closed", "Pinocchio : closed"]
+    header = ["evaluation", "closed form", "model class", "generic dynamic", "generic fixed", "Pinocchio",
+              "dyn : closed", "fixed : closed", "Pinocchio : closed", "Pinocchio : model"]
     rows = []
     ratios = {}
+    model_ratios = {}
     for ev in ORDER:
         closed = med.get(f"{ev}/closed_form")
         if closed is None:
             continue
+        mc = med.get(f"{ev}/model_class")
         dyn = med.get(f"{ev}/generic_dynamic")
         fix = med.get(f"{ev}/generic_fixed")
         pins = [(med[k], tag) for k, tag in ((f"{ev}/pinocchio", ""), (f"{ev}/pinocchio_rnea", " (RNEA)"))
@@ -152,9 +154,10 @@ def main(argv):
         pin, pin_tag = min(pins) if pins else (None, "")
         r = lambda x: None if x is None else x / closed
         ratios[ev] = (r(dyn), r(fix), r(pin))
-        rows.append([LABELS[ev], fmt_time(closed), fmt_time(dyn), fmt_time(fix),
+        model_ratios[ev] = None if (pin is None or mc is None) else pin / mc
+        rows.append([LABELS[ev], fmt_time(closed), fmt_time(mc), fmt_time(dyn), fmt_time(fix),
                      fmt_time(pin) + pin_tag if pin is not None else "-",
-                     fmt_ratio(r(dyn)), fmt_ratio(r(fix)), fmt_ratio(r(pin))])
+                     fmt_ratio(r(dyn)), fmt_ratio(r(fix)), fmt_ratio(r(pin)), fmt_ratio(model_ratios[ev])])
     markdown = "--markdown" in argv
     out.extend(table(header, rows, markdown))
     shown = {f"{ev}/{v}" for ev in ratios for v in MAIN_VARIANTS}
@@ -185,10 +188,19 @@ def main(argv):
             out.append(f"  (A, B by central differences agree with the automatic derivatives to {fd} relative;"
                        " the reference of a row is its first variant)")
 
+    # Everything a controller reads at one state (M_N, bias, torques, lambda, E).
+    every_mc, every_ff = med.get("everything/model_class"), med.get("everything/closed_form")
+    if every_mc is not None:
+        out.append("")
+        out.append(f"everything at one state (M_N, bias, torques, lambda, E): model class {fmt_time(every_mc)}, "
+                   f"the five free functions {fmt_time(every_ff)}")
+        shown |= {"everything/model_class", "everything/closed_form"}
+
     # What bounds the closed forms.
     out.append("")
     sc1, sc2, ft = med.get("sincos/1_pair"), med.get("sincos/2_pairs"), med.get("FormationTerms/closed_form")
-    out.append(f"sin/cos: one sincos pair {fmt_time(sc1)}, two pairs {fmt_time(sc2)} "
+    out.append(f"sin/cos: one sincos pair {fmt_time(sc1)}, two pairs {fmt_time(sc2)}, "
+               f"two pairs by coopdyn::sinCos {fmt_time(med.get('sincos/2_pairs_table'))} "
                f"(FormationTerms needs two, D two); FormationTerms {fmt_time(ft)}; "
                f"loop overhead {fmt_time(med.get('loop/overhead'))}")
 
@@ -256,6 +268,14 @@ def main(argv):
             target(f"{LABELS[ev]}: generic dynamic / closed", dyn, 10, "x", ">=")
         if pin is not None:
             target(f"{LABELS[ev]}: Pinocchio / closed", pin, 10, "x", ">=")
+    out.append("")
+    out.append("targets (issue 10, the model class):")
+    target("everything at one state", med.get("everything/model_class"), 60, "ns")
+    target("inverse dynamics", med.get("inverse_dynamics/model_class"), 30, "ns")
+    target("forward dynamics", med.get("forward_dynamics/model_class"), 45, "ns")
+    for ev in ORDER:
+        if model_ratios.get(ev) is not None:
+            target(f"{LABELS[ev]}: Pinocchio / model class", model_ratios[ev], 30, "x", ">=")
     print("\n".join(out))
     return 0
 

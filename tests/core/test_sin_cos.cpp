@@ -90,3 +90,18 @@ TEST_CASE("the error check can fail: a one-ulp-of-the-step error in the reductio
   }
   CHECK(worst > 2.0 * kUlpOfOne);
 }
+
+TEST_CASE("sinCos2 gives two sinCos calls' values, bit for bit, also when one angle is out of range", "[sincos]") {
+  std::mt19937_64 rng(coopdyn_test::kSeed + 1);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  int differences = 0;
+  for (int k = 0; k < 10 * coopdyn_test::kSamples; ++k) {
+    const double x0 = u(rng), x1 = (k % 100 == 0) ? 1e7 * u(rng) : u(rng);
+    double s0, c0, s1, c1, t0, d0, t1, d1;
+    coopdyn::sinCos2(x0, x1, s0, c0, s1, c1);
+    coopdyn::sinCos(x0, t0, d0);
+    coopdyn::sinCos(x1, t1, d1);
+    differences += (s0 != t0) + (c0 != d0) + (s1 != t1) + (c1 != d1);
+  }
+  CHECK(differences == 0);
+}

@@ -22,9 +22,8 @@ template <typename Scalar>
 Scalar resistanceDirection(const Scalar& w, const Scalar& width) {
   using std::tanh;
   if (width > Scalar(0)) return tanh(w / width);
-  if (w > Scalar(0)) return Scalar(1);
-  if (w < Scalar(0)) return Scalar(-1);
-  return Scalar(0);
+  // Branch-free: the signs of wheel speeds are not predictable (0 for 0 and NaN).
+  return Scalar(static_cast<int>(w > Scalar(0)) - static_cast<int>(w < Scalar(0)));
 }
 
 /// Rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m), each

@@ -14,6 +14,7 @@
 /// Every other scalar (float, Eigen's AutoDiffScalar) uses sin and cos found
 /// by argument-dependent lookup.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 
@@ -57,6 +58,28 @@ alignas(64) inline constexpr double kSinTable[128] = {
     -0.19509032201612828, -0.14673047445536175, -0.0980171403295606, -0.049067674327418015,
 };
 
+constexpr double kInverseStep = 20.371832715762604;  // 128 / (2 pi)
+// The step 2 pi/128 as P1 + P2 + P3: P1 and P2 carry 32 significant bits, so
+// n P1 and n P2 are exact for |n| < 2^21.
+constexpr double kP1 = 0.049087385210441425;
+constexpr double kP2 = 1.8990939082199894e-12;
+constexpr double kP3 = 6.319582027487346e-23;
+constexpr double kLimit = 4.9e4;               // |n| <= 1e6 < 2^20
+constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+
+// sin and cos of x = n h + r from the table entries of n and the series of r,
+// for double or for Eigen::Array2d (two angles in one vector register).
+template <typename T>
+inline void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noexcept {
+  const T z = r * r;
+  // sin r = r + r^3 (-1/6 + z/120 - z^2/5040); cos r = 1 + cm,
+  // cm = z (-1/2 + z/24 - z^2/720 + z^3/40320).
+  const T sr = r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 - z * (1.0 / 5040.0)));
+  const T cm = z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+  s = sn + (sn * cm + cn * sr);
+  c = cn + (cn * cm - sn * sr);
+}
+
 }  // namespace detail
 
 /// s = sin(x), c = cos(x) for any scalar with sin and cos (ADL).
@@ -71,14 +94,7 @@ inline void sinCos(const Scalar& x, Scalar& s, Scalar& c) {
 /// s = sin(x), c = cos(x) for double, by the table of this header.
 /// Allocation-free, no branch on the angle's value below |x| = 4.9e4 rad.
 inline void sinCos(const double& x, double& s, double& c) noexcept {
-  constexpr double kInverseStep = 20.371832715762604;  // 128 / (2 pi)
-  // The step 2 pi/128 as P1 + P2 + P3: P1 and P2 carry 32 significant bits,
-  // so n P1 and n P2 are exact for |n| < 2^21.
-  constexpr double kP1 = 0.049087385210441425;
-  constexpr double kP2 = 1.8990939082199894e-12;
-  constexpr double kP3 = 6.319582027487346e-23;
-  constexpr double kLimit = 4.9e4;               // |n| <= 1e6 < 2^20
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  using namespace detail;
   if (!(std::abs(x) <= kLimit)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -87,15 +103,40 @@ inline void sinCos(const double& x, double& s, double& c) noexcept {
   const double n = (x * kInverseStep + kRound) - kRound;
   const double r = ((x - n * kP1) - n * kP2) - n * kP3;
   const unsigned k = static_cast<unsigned>(static_cast<std::int32_t>(n));
-  const double sn = detail::kSinTable[k & 127u];
-  const double cn = detail::kSinTable[(k + 32u) & 127u];  // cos(a) = sin(a + pi/2)
-  const double z = r * r;
-  // sin r = r + r^3 (-1/6 + z/120 - z^2/5040); cos r = 1 + cm,
-  // cm = z (-1/2 + z/24 - z^2/720 + z^3/40320).
-  const double sr = r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 - z * (1.0 / 5040.0)));
-  const double cm = z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
-  s = sn + (sn * cm + cn * sr);
-  c = cn + (cn * cm - sn * sr);
+  // cos(a) = sin(a + pi/2): the entry 32 steps on.
+  sinCosReduced(r, kSinTable[k & 127u], kSinTable[(k + 32u) & 127u], s, c);
+}
+
+/// sin and cos of two angles at once: (s0, c0) of x0 and (s1, c1) of x1, the
+/// same values as two sinCos() calls, with the arithmetic of both in one
+/// Eigen::Array2d (one vector register where Eigen vectorises).
+template <typename Scalar>
+inline void sinCos2(const Scalar& x0, const Scalar& x1, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1) {
+  sinCos(x0, s0, c0);
+  sinCos(x1, s1, c1);
+}
+
+/// sinCos2() for double.
+inline void sinCos2(const double& x0, const double& x1, double& s0, double& c0, double& s1, double& c1) noexcept {
+  using namespace detail;
+  if (!(std::abs(x0) <= kLimit && std::abs(x1) <= kLimit)) {
+    sinCos(x0, s0, c0);
+    sinCos(x1, s1, c1);
+    return;
+  }
+  const Eigen::Array2d x(x0, x1);
+  const Eigen::Array2d n = (x * kInverseStep + kRound) - kRound;
+  const Eigen::Array2d r = ((x - n * kP1) - n * kP2) - n * kP3;
+  const unsigned k0 = static_cast<unsigned>(static_cast<std::int32_t>(n(0)));
+  const unsigned k1 = static_cast<unsigned>(static_cast<std::int32_t>(n(1)));
+  const Eigen::Array2d sn(kSinTable[k0 & 127u], kSinTable[k1 & 127u]);
+  const Eigen::Array2d cn(kSinTable[(k0 + 32u) & 127u], kSinTable[(k1 + 32u) & 127u]);
+  Eigen::Array2d s, c;
+  sinCosReduced(r, sn, cn, s, c);
+  s0 = s(0);
+  c0 = c(0);
+  s1 = s(1);
+  c1 = c(1);
 }
 
 }  // namespace coopdyn

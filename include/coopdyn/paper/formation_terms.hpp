@@ -40,8 +40,7 @@ struct FormationTermsT {
   template <typename Derived>
   FormationTermsT(const DynamicParametersT<Scalar>& theta, const Eigen::MatrixBase<Derived>& q) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
-    sinCos(Scalar(q(kPhi) - q(kBeta1)), sin1, cos1);
-    sinCos(Scalar(q(kPhi) - q(kBeta2)), sin2, cos2);
+    sinCos2(Scalar(q(kPhi) - q(kBeta1)), Scalar(q(kPhi) - q(kBeta2)), sin1, cos1, sin2, cos2);
     mu = theta(kThetaMu);
     halfMass = theta(kThetaHalfMass);
     const Scalar h = theta(kThetaMuL);
