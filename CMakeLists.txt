@@ -24,6 +24,15 @@ if(COOPDYN_TOP_LEVEL)
   endif()
   if(COOPDYN_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    # -O1 -g1 after the build type's flags (the last -O and -g win): the level
+    # AddressSanitizer recommends, and it compiles the autodiff-heavy tests in
+    # less than half the time of -O2 -g (test_linearization.cpp: 121 s against
+    # 294 s on the CI machine). The sanitizers look for memory errors and
+    # undefined behaviour, which the optimisation level does not hide.
+    add_compile_options(-O1 -g1)
+    # And fewer random samples per property (tests/support/random_model.hpp):
+    # the Release phase runs every property at full size.
+    add_compile_definitions(COOPDYN_TEST_SAMPLES=100)
     # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in
     # std::regex, used by Catch2) once the sanitizers instrument the code; GCC's own
     # documentation warns of such false positives under -fsanitize.

@@ -11,7 +11,12 @@
 namespace coopdyn_test {
 
 constexpr unsigned kSeed = 20211204u;
-constexpr int kSamples = 1000;  // random states and parameter sets per property
+// Random states and parameter sets per property. The sanitizer build sets
+// COOPDYN_TEST_SAMPLES lower: it looks for memory errors, not numerical ones.
+#ifndef COOPDYN_TEST_SAMPLES
+#define COOPDYN_TEST_SAMPLES 1000
+#endif
+constexpr int kSamples = COOPDYN_TEST_SAMPLES;
 
 class RandomModel {
  public:
