@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -172,25 +173,59 @@ void checkFiniteDifferences(const Csv& csv, const Parameters& p, double rate,
   CHECK(worstPose < tolV);
 }
 
-const std::string kCustom =
-    "--formation abreast --m0 12 --m1 7.5 --l 1.2 --r 0.1 --l1 0.2 --l2 -0.03 --Iz11 0.003 --f_21 0.003 "
-    "--N_12 50 --v_segments 2,0.3,4,0.3,2,0 --omega_segments 1,0,2,0.5,2,-0.4,2,0,1,0 --rate 250 "
+// All 19 parameter options, each away from its default and from the default
+// its formula would give (I0z, Iz11, Ix11, N_ij).
+struct ParameterValue {
+  const char* name;
+  double value;
+};
+const ParameterValue kEveryParameter[19] = {
+    {"m0", 12},       {"m1", 7.5},       {"m11", 0.6},      {"I0z", 1.7},      {"Iz1", 0.12},
+    {"Iz11", 0.003},  {"Ix11", 0.0021},  {"r", 0.1},        {"l", 1.2},        {"l1", 0.2},
+    {"l2", -0.03},    {"f_11", 0.0011},  {"f_21", 0.003},   {"f_12", 0.0013},  {"f_22", 0.0017},
+    {"N_11", 41},     {"N_21", 47},      {"N_12", 50},      {"N_22", 53}};
+
+const std::string kCustomTask =
+    "--formation abreast --v_segments 2,0.3,4,0.3,2,0 --omega_segments 1,0,2,0.5,2,-0.4,2,0,1,0 --rate 250 "
     "--theta0 0.5 --x0 -1";
 
+// The parameter options of kEveryParameter, with option `scaled` (if any) times 1.1.
+std::string parameterOptions(const std::string& scaled = "") {
+  std::ostringstream os;
+  os.precision(17);
+  for (const ParameterValue& v : kEveryParameter) {
+    os << "--" << v.name << " " << (v.name == scaled ? 1.1 * v.value : v.value) << " ";
+  }
+  return os.str();
+}
+
+const std::string kCustom = parameterOptions() + kCustomTask;
+
 Parameters customParameters() {
-  Parameters p = Parameters::defaults();
-  p.m0 = 12;
-  p.m1 = 7.5;
-  p.l = 1.2;
-  p.r = 0.1;
-  p.l1 = 0.2;
-  p.l2 = -0.03;
-  p.Iz11 = 0.003;
-  p.I0z = p.m0 * p.l * p.l / 12.0;  // derived from m0 and l when not given
-  p.Ix11 = p.m11 * p.r * p.r / 4.0;  // derived from m11 and r when not given
-  p.f(kWheel21) = 0.003;
-  p.setStaticWheelLoads();
-  p.N(kWheel12) = 50;
+  Parameters p;
+  const auto value = [](const char* name) {
+    for (const ParameterValue& v : kEveryParameter) {
+      if (std::string(v.name) == name) return v.value;
+    }
+    throw std::logic_error(name);
+  };
+  p.m0 = value("m0");
+  p.m1 = value("m1");
+  p.m11 = value("m11");
+  p.I0z = value("I0z");
+  p.Iz1 = value("Iz1");
+  p.Iz11 = value("Iz11");
+  p.Ix11 = value("Ix11");
+  p.r = value("r");
+  p.l = value("l");
+  p.l1 = value("l1");
+  p.l2 = value("l2");
+  const char* const f[4] = {"f_11", "f_21", "f_12", "f_22"};
+  const char* const N[4] = {"N_11", "N_21", "N_12", "N_22"};
+  for (int i = 0; i < 4; ++i) {
+    p.f(i) = value(f[i]);
+    p.N(i) = value(N[i]);
+  }
   return p;
 }
 
@@ -237,6 +272,22 @@ TEST_CASE("the CSV's torques recomputed from its own state columns agree with th
     CHECK(csv.rows.size() == 8 * 250 + 1);
     CHECK(csv.at(0, "x_M") == -1.0);
     checkDynamicsFromState(csv, customParameters());
+    // And each option reaches the output: 10 % more of any one of the 19
+    // changes the torques, lambda or E (so an option the command ignored
+    // would fail the check above, which recomputes them with every value).
+    const std::vector<std::string> dynamics = {"tau_11",   "tau_21",   "tau_12",   "tau_22",   "lambda_1",
+                                               "lambda_2", "lambda_3", "lambda_4", "lambda_5", "E"};
+    for (const ParameterValue& v : kEveryParameter) {
+      INFO("--" << v.name);
+      REQUIRE(run(dir, "inverse " + parameterOptions(v.name) + kCustomTask + " --out c.csv").code == 0);
+      const Csv changed = readCsv(dir / "c.csv");
+      REQUIRE(changed.rows.size() == csv.rows.size());
+      double largest = 0.0;
+      for (std::size_t k = 0; k < csv.rows.size(); ++k) {
+        for (const std::string& c : dynamics) largest = std::max(largest, std::abs(changed.at(k, c) - csv.at(k, c)));
+      }
+      CHECK(largest > 1e-6);
+    }
   }
 }
 

@@ -57,7 +57,8 @@ TEST_CASE("task torques equal the generic D^T (M q_ddot + C q_dot) plus rolling 
         const Generic g = generic(p, pt);
         CHECK(coopdyn_test::relativeError(pt.tau, g.tau, 1e-3) < 1e-11);
         CHECK(coopdyn_test::relativeError(pt.q_dot, g.q_dot, 1e-3) < 1e-14);
-        CHECK((tr.torques(t) - pt.tau).cwiseAbs().maxCoeff() == 0.0);
+        // torques(t), the integrator's entry point, against the generic product too.
+        CHECK(coopdyn_test::relativeError(tr.torques(t), g.tau, 1e-3) < 1e-11);
       }
     }
   }
@@ -86,7 +87,14 @@ TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus
       const TrajectoryPoint pt = tr.evaluate(t);
       const double E = kineticEnergy(p, pt.state.q, pt.q_dot);
       CHECK(std::abs(pt.energy - E) < 1e-13 * (1.0 + E));
-      CHECK(std::abs(pt.power - pt.tau.dot(pt.state.qN_dot)) < 1e-12);
+      // The power of the driving forces on the generalised velocities,
+      // q_dot^T (Q(tau) - Q(0)) with q_dot = D q_N_dot (9), the torques from
+      // the generic product.
+      const Generic g = generic(p, pt);
+      const Configuration drive = generalizedForces(p, pt.state.qN_dot, g.tau) -
+                                  generalizedForces(p, pt.state.qN_dot, WheelVector::Zero().eval());
+      const double P = g.q_dot.dot(drive);
+      CHECK(std::abs(pt.power - P) < 1e-11 * (1.0 + std::abs(P)));
       const double dE = (tr.evaluate(t + h).energy - tr.evaluate(t - h).energy) / (2 * h);
       const double net = pt.power + resistancePower(p, pt.state.qN_dot);
       CHECK(std::abs(dE - net) < 1e-7 * (1.0 + std::abs(net)));
