@@ -37,6 +37,7 @@
 #include <string>
 
 #include "coopdyn/core/errors.hpp"
+#include "coopdyn/core/validation.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
@@ -100,9 +101,8 @@ template <typename Scalar>
 void requirePositive(const char* name, const WheelVectorT<Scalar>& g) {
   for (int i = 0; i < kNumWheels; ++i) {
     const double v = scalarValue(g(i));
-    if (!std::isfinite(v) || !(v > 0.0)) {
-      throw ParameterError(std::string(name) + "[" + std::to_string(i) + "]",
-                           "= " + std::to_string(v) + " gain must be finite and > 0");
+    if (!isFinitePositive(v)) {
+      throw ParameterError(std::string(name) + "[" + std::to_string(i) + "]", mustBeFinitePositive(v));
     }
   }
 }
@@ -110,9 +110,7 @@ void requirePositive(const char* name, const WheelVectorT<Scalar>& g) {
 template <typename Scalar>
 void requireWidth(const Scalar& width) {
   const double w = scalarValue(width);
-  if (!std::isfinite(w) || w < 0.0) {
-    throw ParameterError("width", "= " + std::to_string(w) + " must be finite and >= 0");
-  }
+  if (!isFiniteNonNegative(w)) throw ParameterError("width", mustBeFiniteNonNegative(w));
 }
 
 }  // namespace detail
@@ -257,9 +255,8 @@ class AdaptiveSlotineLiT {
     detail::requireWidth(width_);
     for (int k = 0; k < kNumDynamicParameters; ++k) {
       const double v = scalarValue(gamma_(k));
-      if (!std::isfinite(v) || !(v > 0.0)) {
-        throw ParameterError(std::string("gamma[") + dynamicParameterNames()[k] + "]",
-                             "= " + std::to_string(v) + " gain must be finite and > 0");
+      if (!isFinitePositive(v)) {
+        throw ParameterError(std::string("gamma[") + dynamicParameterNames()[k] + "]", mustBeFinitePositive(v));
       }
     }
   }

@@ -31,19 +31,19 @@ constexpr int kNumWheels = 4;
 constexpr int kNumConstraints = 5;
 
 template <typename Scalar>
-using ConfigurationT = Eigen::Matrix<Scalar, 9, 1>;  ///< q or q_dot or q_ddot
+using ConfigurationT = Eigen::Matrix<Scalar, kNumCoordinates, 1>;  ///< q or q_dot or q_ddot
 template <typename Scalar>
-using WheelVectorT = Eigen::Matrix<Scalar, 4, 1>;  ///< q_N, torques, Q_N
+using WheelVectorT = Eigen::Matrix<Scalar, kNumWheels, 1>;  ///< q_N, torques, Q_N
 template <typename Scalar>
-using ConstraintVectorT = Eigen::Matrix<Scalar, 5, 1>;  ///< lambda
+using ConstraintVectorT = Eigen::Matrix<Scalar, kNumConstraints, 1>;  ///< lambda
 template <typename Scalar>
-using KinematicMatrixT = Eigen::Matrix<Scalar, 9, 4>;  ///< D, D_dot
+using KinematicMatrixT = Eigen::Matrix<Scalar, kNumCoordinates, kNumWheels>;  ///< D, D_dot
 template <typename Scalar>
-using ConstraintJacobianT = Eigen::Matrix<Scalar, 5, 9>;  ///< J
+using ConstraintJacobianT = Eigen::Matrix<Scalar, kNumConstraints, kNumCoordinates>;  ///< J
 template <typename Scalar>
-using GeneralizedMatrixT = Eigen::Matrix<Scalar, 9, 9>;  ///< M, C
+using GeneralizedMatrixT = Eigen::Matrix<Scalar, kNumCoordinates, kNumCoordinates>;  ///< M, C
 template <typename Scalar>
-using WheelMatrixT = Eigen::Matrix<Scalar, 4, 4>;  ///< M_N, C_N
+using WheelMatrixT = Eigen::Matrix<Scalar, kNumWheels, kNumWheels>;  ///< M_N, C_N
 
 using Configuration = ConfigurationT<double>;
 using WheelVector = WheelVectorT<double>;

@@ -29,7 +29,6 @@
 #include <string>
 
 #include "coopdyn/core/errors.hpp"
-#include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/task/path.hpp"
 #include "coopdyn/core/robot_velocities.hpp"

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "coopdyn/task/knot_search.hpp"
 #include "coopdyn/task/velocity_profile.hpp"
 
 namespace coopdyn {
@@ -35,19 +36,6 @@ template <typename Scalar>
 struct BreakpointsT {
   std::array<Scalar, kMaxBreakpoints> t{};  ///< t[0] = 0 < t[1] < ... (s)
   int count = 0;
-
-  /// Index of the piece [t[i], t[i+1]) holding t (t >= t[count-1] gives count-1; t < 0 gives 0).
-  int piece(const Scalar& time) const {
-    int lo = 0, hi = count - 1;
-    while (lo < hi) {
-      const int mid = (lo + hi + 1) / 2;
-      if (t[mid] <= time)
-        lo = mid;
-      else
-        hi = mid - 1;
-    }
-    return lo;
-  }
 };
 
 /// The merged breakpoints of two profiles (the segment ends of both, and 0).
@@ -137,14 +125,7 @@ class PiecewiseIntegralT {
   /// or from the last knot, in passes of at most knotStep.
   Vector operator()(const Scalar& t) const {
     if (!(t > Scalar(0))) return gaussLegendre<N>(f_, Scalar(0), t, knotStep_);
-    std::size_t lo = 0, hi = times_.size() - 1;  // last knot <= t
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi + 1) / 2;
-      if (times_[mid] <= t)
-        lo = mid;
-      else
-        hi = mid - 1;
-    }
+    const std::size_t lo = lastKnotAtOrBelow(times_, times_.size(), t);
     const Scalar step = lo + 1 == times_.size() ? knotStep_ : Scalar(1e300);
     return values_[lo] + gaussLegendre<N>(f_, times_[lo], t, step);
   }

@@ -25,6 +25,7 @@
 
 #include "coopdyn/core/errors.hpp"
 #include "coopdyn/core/scalar.hpp"
+#include "coopdyn/task/knot_search.hpp"
 
 namespace coopdyn {
 
@@ -157,15 +158,7 @@ class VelocityProfileT {
   int find(const Scalar& t) const {
     if (count_ == 0 || t < Scalar(0)) return -1;
     if (t >= duration()) return -2;
-    int lo = 0, hi = count_ - 1;  // binary search: last start <= t
-    while (lo < hi) {
-      const int mid = (lo + hi + 1) / 2;
-      if (start_[mid] <= t)
-        lo = mid;
-      else
-        hi = mid - 1;
-    }
-    return lo;
+    return static_cast<int>(lastKnotAtOrBelow(start_, static_cast<std::size_t>(count_), t));
   }
 
   // Integral over segment k from its start to the fraction s of its duration.
