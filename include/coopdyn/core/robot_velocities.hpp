@@ -66,12 +66,11 @@ WheelVectorT<Scalar> robotForces(const ParametersT<Scalar>& p,
   return f;
 }
 
-/// T^T X T (4x4) for a robot-space matrix X, written out per 2x2 block so
-/// no 4x4 product is formed. Maps K to M_N and C_nu to C_N.
+/// T^T X T (4x4) for a robot-space matrix X, with T's entries rho = r/2 and
+/// kappa = r/(2 l1), written out per 2x2 block so no 4x4 product is formed.
+/// Maps K to M_N and C_nu to C_N.
 template <typename Scalar>
-WheelMatrixT<Scalar> wheelSpaceMatrix(const ParametersT<Scalar>& p, const WheelMatrixT<Scalar>& X) {
-  const Scalar rho = p.r / Scalar(2);
-  const Scalar kappa = p.r / (Scalar(2) * p.l1);
+WheelMatrixT<Scalar> wheelSpaceMatrix(const Scalar& rho, const Scalar& kappa, const WheelMatrixT<Scalar>& X) {
   const Scalar rr = rho * rho, rk = rho * kappa, kk = kappa * kappa;
   WheelMatrixT<Scalar> W;
   for (int j = 0; j < 2; ++j) {
@@ -86,6 +85,12 @@ WheelMatrixT<Scalar> wheelSpaceMatrix(const ParametersT<Scalar>& p, const WheelM
     }
   }
   return W;
+}
+
+/// T^T X T (4x4) for a robot-space matrix X and the parameters' T.
+template <typename Scalar>
+WheelMatrixT<Scalar> wheelSpaceMatrix(const ParametersT<Scalar>& p, const WheelMatrixT<Scalar>& X) {
+  return wheelSpaceMatrix(Scalar(p.r / Scalar(2)), Scalar(p.r / (Scalar(2) * p.l1)), X);
 }
 
 }  // namespace coopdyn

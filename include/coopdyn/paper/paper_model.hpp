@@ -30,6 +30,7 @@
 #include <type_traits>
 
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/core/types.hpp"
@@ -113,20 +114,7 @@ class PaperModelT {
   }
   /// T^T X T (4x4) for a robot-space matrix X (K to M_N, C_nu to C_N), per 2x2 block.
   WheelMatrixT<Scalar> wheelSpaceMatrix(const WheelMatrixT<Scalar>& X) const noexcept(kNoThrow) {
-    const Scalar rr = rho_ * rho_, rk = rho_ * kappa_, kk = kappa_ * kappa_;
-    WheelMatrixT<Scalar> W;
-    for (int j = 0; j < 2; ++j) {
-      for (int k = 0; k < 2; ++k) {
-        // Block [[A, B], [C, E]] of X between robot j (rows) and robot k (columns).
-        const Scalar A = X(2 * j, 2 * k), B = X(2 * j, 2 * k + 1);
-        const Scalar C = X(2 * j + 1, 2 * k), E = X(2 * j + 1, 2 * k + 1);
-        W(2 * j, 2 * k) = rr * A + rk * (B + C) + kk * E;
-        W(2 * j, 2 * k + 1) = rr * A - rk * (B - C) - kk * E;
-        W(2 * j + 1, 2 * k) = rr * A + rk * (B - C) - kk * E;
-        W(2 * j + 1, 2 * k + 1) = rr * A - rk * (B + C) + kk * E;
-      }
-    }
-    return W;
+    return coopdyn::wheelSpaceMatrix(rho_, kappa_, X);
   }
   /// The rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m),
   /// or with tanh(alpha_ij_dot / width) for width > 0 (rolling_resistance.hpp).
