@@ -6,6 +6,7 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_logger.h>
 #include <sundials/sundials_types.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -193,15 +194,56 @@ struct ForwardSimulator::Impl {
   // Filled by the right-hand side, which must not throw through CVODE.
   std::exception_ptr pending_exception;
   std::string rhs_failure;
+  // SUNDIALS' own message of the last error (module, function, text):
+  // captured instead of printed, and added to the IntegratorError.
+  std::string solver_message;
+
+  void installMessageHandlers() {
+#if SUNDIALS_VERSION_MAJOR >= 7
+    // SUNDIALS 7: errors go to the context's handler stack (the default one
+    // logs to stderr), warnings to the logger's warning file.
+    check(SUNContext_ClearErrHandlers(context.get()), "SUNContext_ClearErrHandlers");
+    check(SUNContext_PushErrHandler(context.get(), &Impl::errorHandler, this), "SUNContext_PushErrHandler");
+    SUNLogger logger = nullptr;
+    check(SUNContext_GetLogger(context.get(), &logger), "SUNContext_GetLogger");
+    check(SUNLogger_SetWarningFilename(logger, ""), "SUNLogger_SetWarningFilename");
+    check(SUNLogger_SetErrorFilename(logger, ""), "SUNLogger_SetErrorFilename");
+#endif
+  }
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+  static void errorHandler(int, const char* function, const char*, const char* message, SUNErrCode,
+                           void* data, SUNContext) {
+    auto* self = static_cast<Impl*>(data);
+    self->solver_message =
+        std::string(function != nullptr ? function : "") + ": " + (message != nullptr ? message : "");
+  }
+#else
+  // SUNDIALS 6.4 prints cvProcessError's [CVODE ERROR] / [CVODE WARNING] /
+  // [CVLS ERROR] blocks through the CVODE memory's error handler (its
+  // SUNLogger gets them only when built with SUNDIALS_LOGGING_LEVEL > 0,
+  // and Debian's is 0), so the one 6.x call that silences them is
+  // CVodeSetErrHandlerFn, removed in SUNDIALS 7 (whose branch above uses
+  // SUNContext_PushErrHandler instead).
+  static void errorHandler(int error_code, const char* module, const char* function, char* message,
+                           void* data) {
+    if (error_code == CV_WARNING) return;  // the flag and time reach the IntegratorError
+    auto* self = static_cast<Impl*>(data);
+    self->solver_message = std::string("[") + (module != nullptr ? module : "") + "] " +
+                           (function != nullptr ? function : "") + ": " + (message != nullptr ? message : "");
+  }
+#endif
 
   Impl(const Parameters& params, TorqueFunction f, const IntegratorOptions& o)
       : p(params), torque(std::move(f)), options(o) {
     x_vector.reset(checkCreated(N_VMake_Serial(size(), x.data(), context.get()), "N_VMake_Serial"));
+    installMessageHandlers();
   }
 
   Impl(const Parameters& params, ControllerFunction c, int nz, const IntegratorOptions& o)
       : p(params), controller(std::move(c)), controller_states(nz), next_z0(ControllerState::Zero(nz)), options(o) {
     x_vector.reset(checkCreated(N_VMake_Serial(size(), x.data(), context.get()), "N_VMake_Serial"));
+    installMessageHandlers();
   }
 
   int size() const { return kStateSize + controller_states; }
@@ -239,6 +281,9 @@ struct ForwardSimulator::Impl {
     const bool bdf = options.method == IntegrationMethod::kBdf;
     cvode.reset(checkCreated(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context.get()), "CVodeCreate"));
     void* mem = cvode.get();
+#if SUNDIALS_VERSION_MAJOR < 7
+    check(CVodeSetErrHandlerFn(mem, &Impl::errorHandler, this), "CVodeSetErrHandlerFn", t0);
+#endif
     check(CVodeInit(mem, &Impl::rhs, t0, x_vector.get()), "CVodeInit", t0);
     check(CVodeSetUserData(mem, this), "CVodeSetUserData", t0);
     check(CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance), "CVodeSStolerances",
@@ -363,6 +408,8 @@ struct ForwardSimulator::Impl {
       if (flag == CV_TOO_MUCH_ACC) os << "; tolerances too tight for double precision";
       detail = os.str();
     }
+    if (!solver_message.empty()) detail += "; SUNDIALS: " + solver_message;
+    solver_message.clear();
     throw IntegratorError("CVode", flag, cvodeFlagName(flag), t_reached, detail);
   }
 
@@ -471,6 +518,7 @@ void ForwardSimulator::reset(double t0, const Configuration& q0, const WheelVect
   s.started = false;
   s.pending_exception = nullptr;
   s.rhs_failure.clear();
+  s.solver_message.clear();
   s.x.segment<kNumCoordinates>(kQ) = q0;
   s.x.segment<kNumWheels>(kW) = qN_dot0;
   s.x(kTorqueWork) = 0.0;
