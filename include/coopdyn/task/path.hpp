@@ -20,9 +20,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <type_traits>
 #include <vector>
 
+#include "coopdyn/core/errors.hpp"
 #include "coopdyn/task/velocity_profile.hpp"
 
 namespace coopdyn {
@@ -112,6 +114,9 @@ Eigen::Matrix<Scalar, N, 1> gaussLegendre(const F& f, const Scalar& a, const Sca
 template <typename Scalar, int N, typename F>
 class PiecewiseIntegralT {
  public:
+  /// The most knots construction tabulates (about 32 MB for N = 3); a path
+  /// that needs more throws TrajectoryError instead of working for minutes.
+  static constexpr std::size_t kMaxKnots = std::size_t(1) << 20;
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
   /// @param knotStep the longest distance between two knots (s)
@@ -122,6 +127,14 @@ class PiecewiseIntegralT {
     times_.push_back(Scalar(0));
     values_.push_back(Vector::Zero());
     const int pieces = breaks_.count + (horizon > breaks_.t[breaks_.count - 1] ? 1 : 0);
+    // The work is bounded before it starts: the equal parts alone, then
+    // (refine) the halved ones, never exceed kMaxKnots.
+    double parts = 0.0;
+    for (int i = 1; i < pieces; ++i) {
+      const Scalar a = breaks_.t[i - 1], b = i < breaks_.count ? breaks_.t[i] : horizon;
+      parts += std::max(1.0, std::ceil(scalarValue(Scalar((b - a) / knotStep))));
+    }
+    if (!(parts <= double(kMaxKnots))) tooManyKnots();
     for (int i = 1; i < pieces; ++i) {
       const Scalar a = breaks_.t[i - 1], b = i < breaks_.count ? breaks_.t[i] : horizon;
       const int n = std::max(1, static_cast<int>(std::ceil(scalarValue(Scalar((b - a) / knotStep)))));
@@ -169,6 +182,7 @@ class PiecewiseIntegralT {
     // A few units of rounding of the scalar type; the depth limit (parts of
     // knotStep / 2^16) only matters for integrands that are not smooth.
     const double tol = 16.0 * unitRoundoff() * (1.0 + size);
+    if (times_.size() >= kMaxKnots) tooManyKnots();
     if (depth < 16 && err > tol) {
       refine(a, m, depth + 1);
       refine(m, b, depth + 1);
@@ -176,6 +190,15 @@ class PiecewiseIntegralT {
     }
     values_.push_back(values_.back() + left + right);
     times_.push_back(b);
+  }
+
+  [[noreturn]] void tooManyKnots() const {
+    std::ostringstream os;
+    os.precision(6);
+    os << "task: the path's quadrature needs more than " << kMaxKnots
+       << " knots (a speed or turn rate too large, or varying too fast, for the duration); "
+          "shorten --duration or lower the profiles";
+    throw TrajectoryError(os.str());
   }
 
   // Machine epsilon of the scalar type (of double for autodiff scalars).
@@ -235,7 +258,8 @@ class PathT {
         const Scalar& knotStep = Scalar(0.05))
       : start_(x0, y0),
         horizon_(horizon),
-        position_(PathVelocityT<Scalar>{v, omega, theta0}, mergedBreakpoints(v, omega), knotStep, horizon) {}
+        position_(PathVelocityT<Scalar>{v, omega, theta0}, boundedBreakpoints(v, omega, horizon), knotStep,
+                  horizon) {}
 
   /// theta(t) (rad), exact.
   Scalar heading(const Scalar& t) const { return position_.integrand().heading(t); }
@@ -256,6 +280,35 @@ class PathT {
   const Scalar& horizon() const { return horizon_; }
 
  private:
+  // The breakpoints, after a cheap bound of the quadrature's work: the
+  // integrand v (cos theta, sin theta) turns by int |omega| dt, and the
+  // knots, and the time to tabulate them (sin and cos of ever larger
+  // angles), grow with it: 1e6 rad took 3.5 s, 1e7 rad 28 s. A path that
+  // turns by more than kMaxKnots radians (about 170 000 turns, nothing a
+  // carried beam does) is refused before any of it. |omega| is largest at a
+  // segment's ends (each segment is monotone), and the knots span the
+  // profiles and the horizon.
+  static BreakpointsT<Scalar> boundedBreakpoints(const VelocityProfileT<Scalar>& v,
+                                                 const VelocityProfileT<Scalar>& omega,
+                                                 const Scalar& horizon) {
+    const BreakpointsT<Scalar> breaks = mergedBreakpoints(v, omega);
+    double largest = std::abs(scalarValue(omega.initialValue()));
+    for (int k = 0; k < omega.size(); ++k)
+      largest = std::max(largest, std::abs(scalarValue(omega.segment(k).target)));
+    const double span = std::max(scalarValue(horizon), scalarValue(breaks.t[breaks.count - 1]));
+    const double turn = largest * span;
+    if (!(turn <= double(PiecewiseIntegralT<Scalar, 2, PathVelocityT<Scalar>>::kMaxKnots))) {
+      std::ostringstream os;
+      os.precision(6);
+      os << "task: M's path may turn by up to " << turn << " rad (|omega| up to " << largest
+         << " rad/s over the " << span << " s of the profiles and the run), more than the "
+         << PiecewiseIntegralT<Scalar, 2, PathVelocityT<Scalar>>::kMaxKnots
+         << " rad its quadrature is bounded to; lower the turn rate or shorten the task";
+      throw TrajectoryError(os.str());
+    }
+    return breaks;
+  }
+
   Eigen::Matrix<Scalar, 2, 1> start_;
   Scalar horizon_;
   PiecewiseIntegralT<Scalar, 2, PathVelocityT<Scalar>> position_;

@@ -104,6 +104,24 @@ struct TaskT {
   }
 };
 
+/// Number of samples at `rate` (Hz) over [0, duration] (s): floor(duration rate) + 1,
+/// sample k at t = k / rate. Cheap, so a caller checks it before the path's
+/// quadrature (TrajectoryT's constructor). Throws TrajectoryError unless
+/// rate is finite and > 0 and the count is below 1e9.
+inline long sampleCount(double duration, double rate) {
+  requireSampleRate(rate);
+  // The small margin keeps t = duration when duration * rate is an integer up to rounding.
+  const double n = std::floor(duration * rate * (1.0 + 1e-12)) + 1.0;
+  if (!(n < 1e9)) {
+    std::ostringstream os;
+    os.precision(6);
+    os << "task: --duration " << duration << " s at --rate " << rate << " Hz gives " << n
+       << " samples, more than 1e9";
+    throw TrajectoryError(os.str());
+  }
+  return static_cast<long>(n);
+}
+
 /// Everything along the trajectory at one time.
 template <typename Scalar>
 struct TrajectoryPointT {
@@ -160,14 +178,7 @@ class TrajectoryT {
 
   /// Number of samples at `rate` (Hz) over [0, duration]: floor(duration rate) + 1,
   /// sample k at t = k / rate. Throws TrajectoryError unless rate is finite and > 0.
-  long sampleCount(double rate) const {
-    requireSampleRate(rate);
-    // The small margin keeps t = duration when duration * rate is an integer up to rounding.
-    const double n = std::floor(scalarValue(task_.duration) * rate * (1.0 + 1e-12)) + 1.0;
-    if (!(n < 1e9))
-      throw TrajectoryError("task: duration * sample rate is too large (more than 1e9 samples)");
-    return static_cast<long>(n);
-  }
+  long sampleCount(double rate) const { return coopdyn::sampleCount(scalarValue(task_.duration), rate); }
 
   /// The task as given.
   const TaskT<Scalar>& task() const { return task_; }
