@@ -1,7 +1,9 @@
 #include "cli_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -32,13 +34,25 @@ void ConfigWriter::set(const std::string& key, const std::string& value) {
   text_ += key + " = \"" + value + "\"\n";
 }
 
-void ConfigWriter::write(const std::string& path) const {
-  AtomicFile file(path);
-  file.write(text_);
-  file.commit();
+void ConfigWriter::write(const std::string& path) const { stage(path)->commit(); }
+
+std::unique_ptr<AtomicFile> ConfigWriter::stage(const std::string& path) const {
+  auto file = std::make_unique<AtomicFile>(path);
+  file->write(text_);
+  return file;
 }
 
 // ------------------------------------------------------------------ OptionList
+
+namespace {
+// CLI11 converts an empty string to 0: `--m0 ''` (or `m0 = ""` in a config)
+// would run with m0 = 0. A number option refuses an empty value instead.
+const CLI::Validator kNumber(
+    [](std::string& value) {
+      return value.empty() ? std::string("empty value, expected a number") : std::string();
+    },
+    "", "number");
+}  // namespace
 
 OptionList::OptionList(CLI::App& app, std::string group) : app_(&app), group_(std::move(group)) {}
 
@@ -50,12 +64,12 @@ CLI::Option* OptionList::declare(CLI::Option* option, std::function<void(ConfigW
 }
 
 CLI::Option* OptionList::add(const std::string& key, double& value, const std::string& help) {
-  return declare(app_->add_option("--" + key, value, help)->capture_default_str(),
+  return declare(app_->add_option("--" + key, value, help)->capture_default_str()->check(kNumber),
                  [key, &value](ConfigWriter& c) { c.set(key, value); });
 }
 
 CLI::Option* OptionList::add(const std::string& key, long& value, const std::string& help) {
-  return declare(app_->add_option("--" + key, value, help)->capture_default_str(),
+  return declare(app_->add_option("--" + key, value, help)->capture_default_str()->check(kNumber),
                  [key, &value](ConfigWriter& c) { c.set(key, static_cast<double>(value)); });
 }
 
@@ -67,7 +81,8 @@ CLI::Option* OptionList::add(const std::string& key, std::string& value, const s
 }
 
 CLI::Option* OptionList::addDerived(const std::string& key, double& value, const std::string& help) {
-  return declare(app_->add_option("--" + key, value, help), [key, &value](ConfigWriter& c) { c.set(key, value); });
+  return declare(app_->add_option("--" + key, value, help)->check(kNumber),
+                 [key, &value](ConfigWriter& c) { c.set(key, value); });
 }
 
 CLI::Option* OptionList::addDerived(const std::string& key, std::string& value, const std::string& help) {
@@ -77,14 +92,14 @@ CLI::Option* OptionList::addDerived(const std::string& key, std::string& value, 
 }
 
 CLI::Option* OptionList::addOptional(const std::string& key, double& value, const std::string& help) {
-  CLI::Option* option = app_->add_option("--" + key, value, help);
+  CLI::Option* option = app_->add_option("--" + key, value, help)->check(kNumber);
   return declare(option, [key, &value, option](ConfigWriter& c) {
     if (option->count() > 0) c.set(key, value);
   });
 }
 
 CLI::Option* OptionList::addList(const std::string& key, std::vector<double>& values, const std::string& help) {
-  return declare(app_->add_option("--" + key, values, help)->delimiter(','),
+  return declare(app_->add_option("--" + key, values, help)->delimiter(',')->check(kNumber),
                  [key, &values](ConfigWriter& c) { c.set(key, values); });
 }
 
@@ -124,14 +139,49 @@ void ParameterOptions::add(CLI::App& app) {
 Parameters ParameterOptions::resolve() {
   Parameters p = p_;
   const auto given = [](const CLI::Option* o) { return o != nullptr && o->count() > 0; };
-  if (!given(I0zOption_)) p.I0z = p.m0 * p.l * p.l / 12.0;
-  if (!given(Iz11Option_)) p.Iz11 = p.m11 * p.r * p.r / 2.0;
-  if (!given(Ix11Option_)) p.Ix11 = p.m11 * p.r * p.r / 4.0;
+  // The derived defaults, each with the formula and the given values it comes from.
+  std::vector<std::pair<std::string, std::string>> derived;
+  const auto from = [](std::initializer_list<std::pair<const char*, double>> values) {
+    std::string s;
+    for (const auto& [name, value] : values)
+      s += (s.empty() ? "" : ", ") + std::string(name) + " = " + formatDouble(value);
+    return s;
+  };
+  if (!given(I0zOption_)) {
+    p.I0z = p.m0 * p.l * p.l / 12.0;
+    derived.emplace_back("I0z", "m0 l^2/12 from " + from({{"m0", p.m0}, {"l", p.l}}));
+  }
+  if (!given(Iz11Option_)) {
+    p.Iz11 = p.m11 * p.r * p.r / 2.0;
+    derived.emplace_back("Iz11", "m11 r^2/2 from " + from({{"m11", p.m11}, {"r", p.r}}));
+  }
+  if (!given(Ix11Option_)) {
+    p.Ix11 = p.m11 * p.r * p.r / 4.0;
+    derived.emplace_back("Ix11", "m11 r^2/4 from " + from({{"m11", p.m11}, {"r", p.r}}));
+  }
   const double N = p.staticWheelLoad();
   for (int i = 0; i < 4; ++i) {
-    if (!given(nOptions_[i])) p.N(i) = N;
+    if (!given(nOptions_[i])) {
+      p.N(i) = N;
+      derived.emplace_back(
+          kNNames[i], "g (m0/2 + m1 + 2 m11)/2 from " + from({{"m0", p.m0}, {"m1", p.m1}, {"m11", p.m11}}));
+    }
   }
-  p.validate();
+  try {
+    p.validate();
+  } catch (const ParameterError& e) {
+    for (const auto& [name, formula] : derived) {
+      if (name == e.field()) {
+        // A bad derived value from a bad given one (--r 0 gives Iz11 = 0):
+        // the values as given, the derived ones at their defaults, name it.
+        p_.validate();
+        throw ParameterError(
+            name, std::string(e.what()).substr(std::string("parameter ").size() + name.size() + 2) +
+                      " (its default " + formula + "; give --" + name + " or other values)");
+      }
+    }
+    throw;
+  }
   p_ = p;
   return p;
 }
@@ -245,16 +295,63 @@ class SubcommandConfig : public CLI::ConfigTOML {
  public:
   explicit SubcommandConfig(const CLI::App* root) : root_(root) {}
   std::vector<CLI::ConfigItem> from_config(std::istream& input) const override {
-    std::vector<CLI::ConfigItem> items = CLI::ConfigTOML::from_config(input);
+    const std::string name = fileName();
+    // Bounded and text only: --config /dev/zero or /dev/urandom must not
+    // read without end, and a binary file is no config.
+    std::string text(kMaxConfigBytes + 1, '\0');
+    input.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(input.gcount()));
+    if (text.size() > kMaxConfigBytes) {
+      throw CLI::FileError("config file '" + name + "': larger than 1 MiB, not a coopdyn config");
+    }
+    long line = 1;
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (c == '\n') ++line;
+      if ((u < 0x20 && c != '\n' && c != '\r' && c != '\t') || u == 0x7f) {
+        char code[8];
+        std::snprintf(code, sizeof code, "0x%02x", u);
+        throw CLI::FileError("config file '" + name + "', line " + std::to_string(line) + ": control byte " +
+                             code + ", not a text file");
+      }
+    }
+    std::istringstream in(text);
+    std::vector<CLI::ConfigItem> items = CLI::ConfigTOML::from_config(in);
     const std::vector<CLI::App*> selected = root_->get_subcommands();
     if (selected.empty()) return items;
+    const std::string command = selected.front()->get_name();
     for (CLI::ConfigItem& item : items) {
-      if (item.parents.empty()) item.parents.push_back(selected.front()->get_name());
+      if (item.parents.empty()) item.parents.push_back(command);
+      // A section of another subcommand would be parsed into that
+      // subcommand, which does not run: its values would be ignored.
+      const std::string& section = item.parents.front();
+      if (section != command) {
+        const bool other =
+            !root_->get_subcommands([&section](const CLI::App* a) { return a->get_name() == section; })
+                 .empty();
+        throw CLI::FileError("config file '" + name + "': section [" + section + "] " +
+                             (other ? "holds options of `coopdyn " + section + "`, this is `coopdyn " +
+                                          command + "`: put them in [" + command + "] or in no section"
+                                    : "is not a coopdyn subcommand; this is `coopdyn " + command + "`"));
+      }
+      // CLI11 marks a table's start and end with the items "++" and "--".
+      if (item.parents.size() > 1 && item.name != "++" && item.name != "--") {
+        std::string table;
+        for (const std::string& part : item.parents) table += (table.empty() ? "" : ".") + part;
+        throw CLI::FileError("config file '" + name + "': key '" + item.name + "' in the nested table [" +
+                             table + "]: coopdyn's options are plain key = value lines");
+      }
     }
     return items;
   }
 
  private:
+  static constexpr std::size_t kMaxConfigBytes = 1u << 20;
+  std::string fileName() const {
+    const CLI::Option* option = root_->get_config_ptr();
+    if (option == nullptr || option->results().empty()) return "";
+    return option->results().back();
+  }
   const CLI::App* root_;
 };
 }  // namespace
@@ -278,15 +375,48 @@ void ConfigFileOptions::add(CLI::App& app) {
       ->configurable(false);
 }
 
+void OutputOptions::add(CLI::App& app, const std::string& defaultName) {
+  out = defaultName;
+  app.add_option("--out", out, "CSV output file")->capture_default_str()->configurable(false);
+  app.add_flag("--force", force,
+               "write the CSV even if its estimated size is more than the free space of its file system")
+      ->configurable(false);
+}
+
+std::unique_ptr<AtomicFile> stageSavedConfig(const ConfigFileOptions& config, const std::string& command,
+                                             const ParameterOptions& params, const TaskOptions& task,
+                                             const OptionList& own) {
+  if (!config.saveRequested()) return nullptr;
+  ConfigWriter writer;
+  writer.comment("coopdyn " + command + ": the complete effective configuration (SI units).");
+  writer.comment("Run again with: coopdyn " + command + " --config <this file> --out <file.csv>");
+  params.save(writer);
+  task.save(writer);
+  own.save(writer);
+  return writer.stage(config.savePath());
+}
+
 // ---------------------------------------------------------------------- runApp
 
 namespace {
-std::string oneLine(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
+// One line, and no raw control bytes from the user's input (a terminal
+// would act on them): newlines become spaces, other control bytes \xNN.
+std::string oneLine(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", u);
+      out += code;
+    } else {
+      out += c;
+    }
   }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
 }
 }  // namespace
 

@@ -33,12 +33,14 @@
 #include <CLI/CLI.hpp>
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/task/task.hpp"
+#include "csv_writer.hpp"
 
 namespace coopdyn::cli {
 
@@ -57,6 +59,9 @@ class ConfigWriter {
   const std::string& str() const { return text_; }
   /// Writes the file atomically (temporary file, then rename); throws OutputError.
   void write(const std::string& path) const;
+  /// Writes the file's temporary copy and returns it uncommitted, for
+  /// commitTogether() with the run's other outputs; throws OutputError.
+  std::unique_ptr<AtomicFile> stage(const std::string& path) const;
 
  private:
   std::string text_;
@@ -167,6 +172,25 @@ class ConfigFileOptions {
  private:
   std::string savePath_;
 };
+
+/// --out FILE (the CSV) and --force (write it even if its estimated size
+/// exceeds the free space). Not configuration: a config file cannot set them.
+struct OutputOptions {
+  std::string out;
+  bool force = false;
+  /// Registers --out (default `defaultName`) and --force in `app`.
+  void add(CLI::App& app, const std::string& defaultName);
+};
+
+/// --save-config: the complete effective configuration of `coopdyn <command>`
+/// (parameters, task, the command's own options), written to a temporary
+/// file and returned uncommitted, or nullptr without --save-config. Called
+/// once the options are resolved and before the run's work, so that a bad
+/// path fails first; committed with the CSV (commitTogether), so that a run
+/// that fails leaves neither.
+std::unique_ptr<AtomicFile> stageSavedConfig(const ConfigFileOptions& config, const std::string& command,
+                                             const ParameterOptions& params, const TaskOptions& task,
+                                             const OptionList& own);
 
 /// The segments of a profile as flat pairs [T1, target1, T2, target2, ...].
 std::vector<double> flattenSegments(const VelocityProfile& profile);

@@ -45,7 +45,7 @@ struct InverseOptions {
   TaskOptions task;
   ConfigFileOptions config;
   OptionList own;
-  std::string out = "inverse.csv";
+  OutputOptions output;
   double resistance_width = 0.0;  // rad/s; 0 = the model's exact sign
   std::string model = plantModelName(PlantModel::kPaper);
   std::string allocation;       // empty: zero-internal, unless --internal_force is given
@@ -135,11 +135,16 @@ void runInverse(InverseOptions& o) {
       throw ParameterError("mu", mustBeFinitePositive(o.mu) + " (the friction coefficient available)");
     }
   }
+  // The cheap checks before the path's quadrature: the sample count, the
+  // output files (created, so a bad path fails now) and the free space.
+  const long n = sampleCount(task.duration, rate);
+  const std::unique_ptr<AtomicFile> savedConfig =
+      stageSavedConfig(o.config, "inverse", o.params, o.task, o.own);
+  CsvWriter csv(o.output.out, pinnedModel ? pinnedColumns() : inverseColumns());
+  csv.requireSpaceFor(n, o.output.force);
   const Trajectory trajectory(p, task, o.resistance_width);
-  const long n = trajectory.sampleCount(rate);
 
   // Both outputs are complete before either appears (temporary files, then rename).
-  CsvWriter csv(o.out, pinnedModel ? pinnedColumns() : inverseColumns());
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) / rate;
     const TrajectoryPoint pt = trajectory.evaluate(t);
@@ -193,17 +198,9 @@ void runInverse(InverseOptions& o) {
     }
     csv.endRow();
   }
-  if (o.config.saveRequested()) {
-    ConfigWriter config;
-    config.comment("coopdyn inverse: the complete effective configuration (SI units).");
-    config.comment("Run again with: coopdyn inverse --config <this file> --out <file.csv>");
-    o.params.save(config);
-    o.task.save(config);
-    o.own.save(config);
-    config.write(o.config.savePath());
-  }
-  csv.commit();
-  std::printf("coopdyn inverse: %s, %ld samples -> %s\n", plantModelDescription(model), n, o.out.c_str());
+  commitTogether({&csv.finish(), savedConfig.get()});
+  std::printf("coopdyn inverse: %s, %ld samples -> %s\n", plantModelDescription(model), n,
+              o.output.out.c_str());
 }
 
 }  // namespace
@@ -217,7 +214,7 @@ void addInverseCommand(CLI::App& app) {
   o->params.add(*sub);
   o->task.add(*sub);
   o->config.add(*sub);
-  sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
+  o->output.add(*sub, "inverse.csv");
   o->own = OptionList(*sub, "");
   o->own.add("resistance_width", o->resistance_width,
              "rolling-resistance law sign(w) ~ tanh(w / width) (rad/s); 0 = the model's exact sign. "

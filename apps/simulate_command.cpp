@@ -198,7 +198,7 @@ struct SimulateOptions {
   TaskOptions task;
   ConfigFileOptions config;
   OptionList own;
-  std::string out = "simulate.csv";
+  OutputOptions output;
   std::string torques;  // empty: the task's analytic inverse dynamics
   std::string interpolation = "hermite";
   std::string method = integrationMethodName(IntegrationMethod::kAdams);
@@ -236,9 +236,20 @@ void runSimulate(SimulateOptions& o) {
   const bool pinnedPlant = options.model == PlantModel::kPinned;
   // The analytic torques use the integrator's resistance law, so that they
   // reproduce the task exactly (up to the integration error).
-  const Trajectory trajectory(p, task, options.resistance_width);
-  const long n = trajectory.sampleCount(rate);
   const double duration = task.duration;
+  // The cheap checks before the path's quadrature: the sample count, the
+  // output files (created, so a bad path fails now) and the free space.
+  const long n = sampleCount(duration, rate);
+  std::vector<std::string> columns = simulateColumns();
+  if (pinnedPlant) {
+    columns.push_back("internal_force");
+    columns.push_back("speed_residual");
+  }
+  const std::unique_ptr<AtomicFile> savedConfig =
+      stageSavedConfig(o.config, "simulate", o.params, o.task, o.own);
+  CsvWriter csv(o.output.out, columns);
+  csv.requireSpaceFor(n, o.output.force);
+  const Trajectory trajectory(p, task, options.resistance_width);
 
   // CVODE restarts at the profiles' knots, where the torques' slope jumps.
   const Breakpoints& knots = trajectory.path().breakpoints();
@@ -275,21 +286,16 @@ void runSimulate(SimulateOptions& o) {
     source = o.torques + " (" + std::to_string(schedule->size()) + " samples, " + o.interpolation + ")";
   }
 
-  std::vector<double> times(static_cast<std::size_t>(n));
-  for (long k = 0; k < n; ++k) times[static_cast<std::size_t>(k)] = static_cast<double>(k) / rate;
+  // Sample k at k / rate, computed as it is reached (no table of n times).
+  const auto sampleTime = [rate](long k) { return static_cast<double>(k) / rate; };
+  const double lastTime = sampleTime(n - 1);
 
   const FormationState start = trajectory.kinematics(0.0);
   ForwardSimulator simulator(p, torque, options);
   simulator.setBreakpoints(breakpoints);
   simulator.reset(0.0, start.q, start.qN_dot);
-  simulator.setStopTime(times.back());
+  simulator.setStopTime(lastTime);
 
-  std::vector<std::string> columns = simulateColumns();
-  if (pinnedPlant) {
-    columns.push_back("internal_force");
-    columns.push_back("speed_residual");
-  }
-  CsvWriter csv(o.out, columns);
   double position = 0.0, angle = 0.0, speed = 0.0, residual = 0.0, constraint = 0.0;
   // M's distance from the task's M and the beam's angle error at 4, 6, 8 s
   // and the end (the times of ../shared/docs/pinned-beam.md's MuJoCo runs).
@@ -300,9 +306,10 @@ void runSimulate(SimulateOptions& o) {
   for (const double c : {4.0, 6.0, 8.0}) {
     if (c < duration) checkpoints.push_back({c, -1.0, -1.0, 0.0});
   }
-  checkpoints.push_back({times.back(), -1.0, -1.0, 0.0});
+  checkpoints.push_back({lastTime, -1.0, -1.0, 0.0});
   const auto begin = std::chrono::steady_clock::now();
-  for (const double t : times) {
+  for (long k = 0; k < n; ++k) {
+    const double t = sampleTime(k);
     const SimulationSample s = simulator.advance(t);
     csv.add(t);
     for (int i = 0; i < kNumCoordinates; ++i) csv.add(s.q(i));
@@ -335,20 +342,11 @@ void runSimulate(SimulateOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   const IntegratorStatistics st = simulator.statistics();
 
-  if (o.config.saveRequested()) {
-    ConfigWriter config;
-    config.comment("coopdyn simulate: the complete effective configuration (SI units).");
-    config.comment("Run again with: coopdyn simulate --config <this file> --out <file.csv>");
-    o.params.save(config);
-    o.task.save(config);
-    o.own.save(config);
-    config.write(o.config.savePath());
-  }
-  csv.commit();
+  commitTogether({&csv.finish(), savedConfig.get()});
 
   if (!o.quiet) {
     std::printf("coopdyn simulate: %s, %ld samples over [0, %g] s to %s; torques: %s\n",
-                plantModelDescription(options.model), n, duration, o.out.c_str(), source.c_str());
+                plantModelDescription(options.model), n, duration, o.output.out.c_str(), source.c_str());
     std::printf(
         "  CVODE %s, rtol %g, atol %g, resistance width %g rad/s: %ld steps, %ld rhs calls, "
         "%ld error-test failures, %.3f s\n",
@@ -384,7 +382,7 @@ void addSimulateCommand(CLI::App& app) {
   o->params.add(*sub);
   o->task.add(*sub);
   o->config.add(*sub);
-  sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
+  o->output.add(*sub, "simulate.csv");
   OptionList& own = o->own = OptionList(*sub, "Simulation");
   IntegratorOptions& i = o->integrator;
   own.addDerived("torques", o->torques,

@@ -58,11 +58,15 @@ struct TrackOptions {
   std::string plant = plantModelName(PlantModel::kPaper);
   double controller_width = kDefaultResistanceWidth;
   CLI::Option* controllerWidthOption = nullptr;
-  std::string out = "track.csv";
+  OutputOptions output;
   bool quiet = false;
 };
 
 const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
+
+// simulateTracking keeps every sample (about 340 bytes each): a run that
+// needs more than this is refused before it starts.
+constexpr double kMaxSampleBytes = 2e9;
 
 std::vector<std::string> trackColumns() {
   std::vector<std::string> c = {"t"};
@@ -92,11 +96,29 @@ void runTrack(TrackOptions& o) {
   if (o.controllerWidthOption->count() == 0) o.controller_width = tracking.integrator.resistance_width;
   tracking.controller_resistance_width = o.controller_width;
 
+  // The cheap checks before the run: the sample count and the memory the
+  // samples take (simulateTracking keeps them all), the output files
+  // (created, so a bad path fails now) and the free space.
+  const long n = sampleCount(task.duration, tracking.rate);
+  if (static_cast<double>(n) * sizeof(TrackingSample) > kMaxSampleBytes) {
+    char what[300];
+    std::snprintf(
+        what, sizeof what,
+        "track keeps every sample in memory: %ld samples (--duration %g s at --rate %g Hz) would take "
+        "%.3g GB, more than %.3g GB; lower --rate or --duration",
+        n, task.duration, tracking.rate, static_cast<double>(n) * sizeof(TrackingSample) / 1e9,
+        kMaxSampleBytes / 1e9);
+    throw TrajectoryError(what);
+  }
+  const std::unique_ptr<AtomicFile> savedConfig =
+      stageSavedConfig(o.config, "track", o.params, o.task, o.own);
+  CsvWriter csv(o.output.out, trackColumns());
+  csv.requireSpaceFor(n, o.output.force);
+
   const auto begin = std::chrono::steady_clock::now();
   const TrackingResult result = simulateTracking(p, task, tracking);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
-  CsvWriter csv(o.out, trackColumns());
   for (const TrackingSample& s : result.samples) {
     csv.add(s.t);
     for (int c : {kAlpha11, kAlpha21, kAlpha12, kAlpha22}) csv.add(s.q_ref(c));
@@ -114,23 +136,14 @@ void runTrack(TrackOptions& o) {
     csv.endRow();
   }
 
-  if (o.config.saveRequested()) {
-    ConfigWriter config;
-    config.comment("coopdyn track: the complete effective configuration (SI units).");
-    config.comment("Run again with: coopdyn track --config <this file> --out <file.csv>");
-    o.params.save(config);
-    o.task.save(config);
-    o.own.save(config);
-    config.write(o.config.savePath());
-  }
-  csv.commit();
+  commitTogether({&csv.finish(), savedConfig.get()});
 
   if (!o.quiet) {
     const double half = 0.5 * task.duration;
     const TrackingSummary s = summarizeTracking(result.samples, half);
     std::printf("coopdyn track: %s on the paper's model, plant: %s, %zu samples over [0, %g] s to %s\n",
                 o.controller.c_str(), plantModelDescription(tracking.integrator.model), result.samples.size(),
-                task.duration, o.out.c_str());
+                task.duration, o.output.out.c_str());
     std::printf("  wheel-angle error over t >= %g s: RMS %.3g rad, max %.3g rad\n", half, s.rmsAngleError,
                 s.maxAngleError);
     std::printf("  M ends %.4g m from the reference (non-holonomic: the transient's rolled distance stays)\n",
@@ -163,7 +176,7 @@ void addTrackCommand(CLI::App& app) {
   o->params.add(*sub);
   o->task.add(*sub);
   o->config.add(*sub);
-  sub->add_option("--out", o->out, "CSV output file")->capture_default_str()->configurable(false);
+  o->output.add(*sub, "track.csv");
   OptionList& own = o->own = OptionList(*sub, "Tracking");
   TrackingOptions& t = o->tracking;
   own.add("controller", o->controller, "computed-torque, slotine-li or adaptive-slotine-li")

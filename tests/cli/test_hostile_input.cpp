@@ -31,3 +31,136 @@ TEST_CASE("1: SUNDIALS' own messages reach coopdyn's one line, not stderr", "[cl
   err = refused(dir, "simulate --method bdf --rtol 1e-16 --atol 1e-300 --duration 2 --rate 10 --quiet", 1);
   CHECK(contains(err, "CV_CONV_FAILURE"));
 }
+
+TEST_CASE("2: --save-config appears only with the CSV of a run that succeeds", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_save_config");
+  fs::create_directories(dir / "adir");
+  for (const char* cmd : {"inverse", "simulate --quiet", "track --quiet"}) {
+    refused(dir, std::string(cmd) + " --duration 0.2 --rate 10 --out adir --save-config cfg.toml", 1);
+    // A run that fails after its work (a non-finite result) leaves neither.
+    refused(dir, std::string(cmd) + " --duration 0.2 --rate 10 --v_initial -1e308 --save-config cfg.toml", 1);
+  }
+  const Run ok = runIn(dir, "inverse --duration 0.2 --rate 10 --out a.csv --save-config cfg.toml");
+  CHECK(ok.code == 0);
+  CHECK(fs::exists(dir / "a.csv"));
+  CHECK(fs::exists(dir / "cfg.toml"));
+}
+
+TEST_CASE("3: a non-finite result is an error naming the first sample and column", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_nonfinite");
+  const std::string task = "inverse --duration 2 --rate 10 ";
+  std::string err = refused(dir, task + "--v_initial -1e308", 1);
+  CHECK(contains(err, "non-finite result: x_M = "));
+  CHECK(contains(err, "at the sample t = 0 s"));
+  err = refused(dir, task + "--v_segments 1,1e300", 1);
+  CHECK(contains(err, "non-finite result: "));
+  err = refused(dir, "track --quiet --controller computed-torque --sl_lambda 1e300 --duration 0.5 --rate 10",
+                1);
+  CHECK(contains(err, "non-finite result: "));
+  CHECK(contains(err, "at the sample t = "));
+}
+
+TEST_CASE("4: a config section of another subcommand is refused by name", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_sections");
+  writeFile(dir / "sim.toml", "[simulate]\nduration = 0.1\n");
+  writeFile(dir / "track.toml", "[track]\nm0 = 3\n");
+  writeFile(dir / "other.toml", "[foo]\nm0 = 3\n");
+  CHECK(contains(refused(dir, "inverse --config sim.toml", 2), "section [simulate]"));
+  CHECK(contains(refused(dir, "inverse --config track.toml", 2), "section [track]"));
+  CHECK(contains(refused(dir, "simulate --config other.toml", 2), "section [foo]"));
+  writeFile(dir / "own.toml", "[inverse]\nduration = 0.1\nrate = 10\n");
+  const Run ok = runIn(dir, "inverse --config own.toml --out a.csv");
+  CHECK(ok.code == 0);
+  CHECK(contains(ok.out, "2 samples"));
+}
+
+TEST_CASE("5: an empty value is an error naming the option", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_empty");
+  CHECK(contains(refused(dir, "inverse --m0 ''", 2), "--m0: empty value"));
+  CHECK(contains(refused(dir, "inverse --N_22 ''", 2), "--N_22: empty value"));
+  CHECK(contains(refused(dir, "inverse --resistance_width ''", 2), "--resistance_width: empty value"));
+  CHECK(contains(refused(dir, "simulate --max_steps ''", 2), "--max_steps: empty value"));
+  writeFile(dir / "e.toml", "m0 = \"\"\n");
+  CHECK(contains(refused(dir, "inverse --config e.toml", 2), "--m0: empty value"));
+}
+
+TEST_CASE("6: a file name of 255 bytes is written", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_long_name");
+  for (std::size_t n : {245u, 251u, 255u}) {
+    const std::string name = std::string(n - 4, 'x') + ".csv";
+    const Run r = runIn(dir, "inverse --duration 0.2 --rate 10 --out " + name + " --save-config c" +
+                                 std::string(n - 6, 'y') + ".toml");
+    INFO(r.err);
+    CHECK(r.code == 0);
+    CHECK(fs::exists(dir / name));
+  }
+  CHECK(contains(refused(dir, "inverse --duration 0.2 --rate 10 --out " + std::string(256, 'z'), 1),
+                 "File name too long"));
+}
+
+TEST_CASE("7: devices are refused, symlinks followed, an existing file keeps its mode", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_special_paths");
+  CHECK(contains(refused(dir, "inverse --duration 0.2 --rate 10 --out /dev/null", 1), "a character device"));
+  CHECK(contains(refused(dir, "inverse --duration 0.2 --rate 10 --save-config /dev/null", 1), "/dev/null"));
+  fs::create_directories(dir / "real");
+  writeFile(dir / "real" / "target.csv", "old\n");
+  ::chmod((dir / "real" / "target.csv").c_str(), 0640);
+  fs::create_symlink("real/target.csv", dir / "link.csv");
+  const Run r = runIn(dir, "inverse --duration 0.2 --rate 10 --out link.csv");
+  CHECK(r.code == 0);
+  CHECK(fs::is_symlink(dir / "link.csv"));
+  CHECK(slurp(dir / "real" / "target.csv").rfind("t,x_M", 0) == 0);
+  struct stat st {};
+  ::stat((dir / "real" / "target.csv").c_str(), &st);
+  CHECK((st.st_mode & 07777) == 0640);
+  CHECK(!fs::exists(dir / ".coopdyn-tmp"));
+  // A dangling link creates its target.
+  fs::create_symlink("real/new.csv", dir / "dangling.csv");
+  CHECK(runIn(dir, "inverse --duration 0.2 --rate 10 --out dangling.csv").code == 0);
+  CHECK(fs::is_regular_file(dir / "real" / "new.csv"));
+}
+
+TEST_CASE("8: cheap checks come before long work", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_cheap_first");
+  const auto begin = std::chrono::steady_clock::now();
+  CHECK(contains(refused(dir, "simulate --rate 2 --duration 1e308", 1), "more than 1e9"));
+  CHECK(contains(refused(dir, "inverse --duration 0.5 --omega_initial 1e9", 1), "quadrature is bounded"));
+  CHECK(contains(refused(dir, "inverse --formation abreast --omega_initial 1e9 --duration 40", 1),
+                 "quadrature is bounded"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() < 30.0);
+}
+
+TEST_CASE("9: messages name what the user gave, and echo no control bytes", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_names");
+  CHECK(contains(refused(dir, "inverse --r 0", 1), "parameter r:"));
+  CHECK(contains(refused(dir, "inverse --m0 1e308", 1), "m0"));
+  CHECK(contains(refused(dir, "track --rate 1e6 --duration 100", 1), "samples"));
+  writeFile(dir / "nested.toml", "[inverse.foo]\nbar = 1\n");
+  CHECK(contains(refused(dir, "inverse --config nested.toml", 2),
+                 "key 'bar' in the nested table [inverse.foo]"));
+  const std::string err = refused(dir, "inverse --formation \"$(printf 'x\\033[31my')\"", 1);
+  CHECK(contains(err, "x\\x1b[31my"));
+  CHECK(!contains(err, "\033"));
+}
+
+TEST_CASE("10: a config file is bounded and text", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_config_size");
+  CHECK(contains(refused(dir, "inverse --config /dev/zero", 2), "larger than 1 MiB"));
+  CHECK(contains(refused(dir, "inverse --config /dev/urandom", 2), "/dev/urandom"));
+  writeFile(dir / "bin.toml", std::string("m0 = 3\n\x01\x02", 9));
+  CHECK(contains(refused(dir, "inverse --config bin.toml", 2), "line 2: control byte 0x01"));
+}
+
+TEST_CASE("12: a CSV larger than the free space is refused naming both sizes", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_free_space");
+  for (const char* cmd : {"inverse", "simulate --quiet", "track --quiet"}) {
+    const std::string err = refused(dir, std::string(cmd) + " --rate 1e7 --duration 99", 1);
+    if (std::string(cmd) == "track --quiet") {
+      CHECK(contains(err, "in memory"));  // refused by the memory its samples take, before the disk
+    } else {
+      CHECK(contains(err, "990000001 rows"));
+      CHECK(contains(err, "GB free"));
+      CHECK(contains(err, "--force"));
+    }
+  }
+}
