@@ -151,6 +151,27 @@ TEST_CASE("10: a config file is bounded and text", "[cli][hostile]") {
   CHECK(contains(refused(dir, "inverse --config bin.toml", 2), "line 2: control byte 0x01"));
 }
 
+TEST_CASE("11: parameters outside their physical range are refused with the range", "[cli][hostile]") {
+  const fs::path dir = freshDir("hostile_ranges");
+  const std::string task = "inverse --duration 2 --rate 10 ";
+  CHECK(
+      contains(refused(dir, task + "--l1 2e-310", 1), "parameter l1: = 1.9999999999999939e-310 is outside"));
+  CHECK(contains(refused(dir, task + "--l1 1e300", 1), "parameter l1:"));
+  CHECK(contains(refused(dir, task + "--l 1e300", 1), "parameter l:"));
+  CHECK(contains(refused(dir, task + "--l2 -1e300", 1), "range [-10, 10] m"));
+  CHECK(contains(refused(dir, task + "--r 5e-324", 1), "parameter r:"));
+  CHECK(contains(refused(dir, task + "--Iz11 5e-324", 1), "parameter Iz11:"));
+  CHECK(contains(refused(dir, task + "--f_11 1e300", 1), "parameter f_11:"));
+  CHECK(contains(refused(dir, task + "--f_11 1.7976931348623157e308 --N_11 1.5e10", 1), "f_11"));
+  CHECK(
+      contains(refused(dir, task + "--m0 1e308", 1), "parameter m0: = 1e+308 is outside the physical range"));
+  // Conditioning: an Iz11 in its range but tiny against the rest of the model.
+  CHECK(contains(refused(dir, task + "--Iz11 1e-9 --m0 1e4 --l 100", 1), "ill-conditioned"));
+  // The ends of the ranges compute.
+  CHECK(runIn(dir, task + "--out lo.csv --r 0.001 --l1 0.001 --l 0.01 --m0 0").code == 0);
+  CHECK(runIn(dir, task + "--out hi.csv --m0 1e4 --m1 1e4 --m11 1e4 --r 10 --l 1000 --l1 10").code == 0);
+}
+
 TEST_CASE("12: a CSV larger than the free space is refused naming both sizes", "[cli][hostile]") {
   const fs::path dir = freshDir("hostile_free_space");
   for (const char* cmd : {"inverse", "simulate --quiet", "track --quiet"}) {

@@ -92,40 +92,76 @@ struct ParametersT {
     return p;
   }
 
-  /// Throws ParameterError naming the first non-physical field and its value:
-  /// NaN or Inf anywhere; r, l, l1 <= 0; a negative mass, inertia, f_ij or
-  /// N_ij; Iz11 <= 0; a zero total mass. Always on (also in release builds).
+  /// Throws ParameterError naming the first non-physical field, its value
+  /// and its range: NaN or Inf anywhere, a value outside its physical range,
+  /// a zero total mass, or an Iz11 too small for M_N to be well conditioned.
+  /// Always on (also in release builds).
+  ///
+  /// The ranges (SI units) span every wheeled robot and beam the model is
+  /// meant for, from a toy to an industrial carrier, and keep every product
+  /// of the model (m r^2 / l1^2, g m, ...) far from overflow and underflow,
+  /// so that what validate() accepts, the model computes:
+  ///   m0, m1, m11          [0, 1e4] kg
+  ///   I0z, Iz1, Ix11       [0, 1e10] kg m^2
+  ///   Iz11                 [1e-9, 1e10] kg m^2, and at least 1e-8 of the
+  ///                        wheel-speed inertia scale r^2 (m0 + 2 m1 + 4 m11
+  ///                        + (I0z + 2 Iz1 + 4 Ix11) / l1^2) (below)
+  ///   r                    [1e-3, 10] m
+  ///   l                    [1e-2, 1e3] m
+  ///   l1                   [1e-3, 10] m
+  ///   l2                   [-10, 10] m
+  ///   f_ij                 [0, 1] m
+  ///   N_ij                 [0, 1e7] N
   ///
   /// Iz11 > 0 is required because it alone gives inertia to the motion in
   /// which the two robots' wheel speeds cancel in M's velocity (the model sets
   /// v_M to the mean of the robots' velocities); with it, M_N is positive
-  /// definite for every q (docs/model.md).
+  /// definite for every q (docs/model.md). Its relative bound compares it
+  /// with the largest inertia a wheel speed sees (a bound of M_N's entries),
+  /// so that M_N is not dominated by rounding in the direction only Iz11
+  /// gives inertia to (Iz11 = 5e-324 passed before and gave a non-positive-
+  /// definite M_N); the factor 1e-8 is a margin, not a measured condition
+  /// number.
   void validate() const {
-    const auto check = [](const char* name, const Scalar& value, bool positive) {
+    const auto check = [](const char* name, const Scalar& value, double lo, double hi, const char* unit) {
       const double v = scalarValue(value);
       if (!std::isfinite(v)) fail(name, v, "must be finite");
-      if (positive && !(v > 0.0)) fail(name, v, "must be > 0");
-      if (!positive && v < 0.0) fail(name, v, "must be >= 0");
+      if (!(v >= lo && v <= hi)) {
+        std::ostringstream os;
+        os << "is outside the physical range [" << lo << ", " << hi << "] " << unit;
+        fail(name, v, os.str().c_str());
+      }
     };
-    check("m0", m0, false);
-    check("m1", m1, false);
-    check("m11", m11, false);
-    check("I0z", I0z, false);
-    check("Iz1", Iz1, false);
-    check("Iz11", Iz11, true);
-    check("Ix11", Ix11, false);
-    check("r", r, true);
-    check("l", l, true);
-    check("l1", l1, true);
-    if (!std::isfinite(scalarValue(l2))) fail("l2", scalarValue(l2), "must be finite");
+    check("m0", m0, 0.0, 1e4, "kg");
+    check("m1", m1, 0.0, 1e4, "kg");
+    check("m11", m11, 0.0, 1e4, "kg");
+    check("I0z", I0z, 0.0, 1e10, "kg m^2");
+    check("Iz1", Iz1, 0.0, 1e10, "kg m^2");
+    check("Iz11", Iz11, 1e-9, 1e10, "kg m^2");
+    check("Ix11", Ix11, 0.0, 1e10, "kg m^2");
+    check("r", r, 1e-3, 10.0, "m");
+    check("l", l, 1e-2, 1e3, "m");
+    check("l1", l1, 1e-3, 10.0, "m");
+    check("l2", l2, -10.0, 10.0, "m");
     static const char* const kF[] = {"f_11", "f_21", "f_12", "f_22"};
     static const char* const kN[] = {"N_11", "N_21", "N_12", "N_22"};
     for (int i = 0; i < kNumWheels; ++i) {
-      check(kF[i], f(i), false);
-      check(kN[i], N(i), false);
+      check(kF[i], f(i), 0.0, 1.0, "m");
+      check(kN[i], N(i), 0.0, 1e7, "N");
     }
     const double total = scalarValue(m0) + 2.0 * scalarValue(m1) + 4.0 * scalarValue(m11);
     if (!(total > 0.0)) fail("m0 + 2 m1 + 4 m11", total, "total mass must be > 0");
+    const double rr = scalarValue(r) * scalarValue(r), l1l1 = scalarValue(l1) * scalarValue(l1);
+    const double scale =
+        rr * (total + (scalarValue(I0z) + 2.0 * scalarValue(Iz1) + 4.0 * scalarValue(Ix11)) / l1l1);
+    if (!(scalarValue(Iz11) >= 1e-8 * scale)) {
+      std::ostringstream os;
+      os.precision(6);
+      os << "is below 1e-8 of the wheel-speed inertia scale "
+         << "r^2 (m0 + 2 m1 + 4 m11 + (I0z + 2 Iz1 + 4 Ix11) / l1^2) = " << scale
+         << " kg m^2: M_N would be too ill-conditioned to solve";
+      fail("Iz11", scalarValue(Iz11), os.str().c_str());
+    }
   }
 
  private:
