@@ -10,6 +10,18 @@ if(TARGET coopdyn_app)
                                                         COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
   add_dependencies(test_hostile_input coopdyn_app)
 
+  # The fuzz of issue 11: 300 runs in Release, 60 under the sanitizers (each run is a process).
+  coopdyn_add_test(test_cli_fuzz SOURCES test_cli_fuzz.cpp LABELS cli fuzz)
+  if(COOPDYN_SANITIZE)
+    set(fuzz_runs 60)
+  else()
+    set(fuzz_runs 300)
+  endif()
+  target_compile_definitions(test_cli_fuzz PRIVATE COOPDYN_EXE="$<TARGET_FILE:coopdyn_app>"
+                                                   COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+                                                   COOPDYN_FUZZ_RUNS=${fuzz_runs})
+  add_dependencies(test_cli_fuzz coopdyn_app)
+
   coopdyn_add_test(test_csv_writer SOURCES test_csv_writer.cpp LIBRARIES coopdyn_cli_common LABELS cli)
   target_compile_definitions(test_csv_writer PRIVATE COOPDYN_CLI_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 endif()
