@@ -81,6 +81,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     throw OutputError("cannot write output file '" + path_ + "': " + std::strerror(errno));
   }
   tmp_ = tmpl;
+  // The target's identity for commitTogether(): its directory resolved.
+  const std::string dir = directoryOf(target_);
+  char* resolved = ::realpath(dir.c_str(), nullptr);
+  identity_ = (resolved != nullptr ? std::string(resolved) : dir) + "/" +
+              target_.substr(target_.find_last_of('/') + 1);
+  std::free(resolved);
   (void)::fchmod(fd, mode);
   file_ = ::fdopen(fd, "wb");
   if (file_ == nullptr) {
@@ -128,6 +134,16 @@ void AtomicFile::commit() {
 }
 
 void commitTogether(std::initializer_list<AtomicFile*> files) {
+  // Two outputs of one run that are one file (--out x --save-config x, or a
+  // link to the other) would leave only the last: refused, nothing renamed.
+  for (auto a = files.begin(); a != files.end(); ++a) {
+    for (auto b = a + 1; b != files.end(); ++b) {
+      if (*a != nullptr && *b != nullptr && (*a)->identity_ == (*b)->identity_) {
+        throw OutputError("output files '" + (*a)->path() + "' and '" + (*b)->path() +
+                          "' are the same file; give each output its own path");
+      }
+    }
+  }
   for (AtomicFile* f : files) {
     if (f != nullptr) f->close();
   }

@@ -74,9 +74,11 @@ class AtomicFile {
   const std::string& target() const { return target_; }
 
  private:
+  friend void commitTogether(std::initializer_list<AtomicFile*> files);
   [[noreturn]] void fail(const std::string& what);
   std::string path_;
   std::string target_;
+  std::string identity_;  // the target with its directory resolved
   std::string tmp_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
@@ -84,6 +86,7 @@ class AtomicFile {
 
 /// Closes every file (a failure leaves all of them uncommitted, so none
 /// appears), then renames each into place. nullptr entries are skipped.
+/// Throws OutputError, renaming none, if two of them are the same file.
 void commitTogether(std::initializer_list<AtomicFile*> files);
 
 /// A CSV file: one header row, then rows of doubles in "%.17g", written

@@ -40,6 +40,9 @@ TEST_CASE("2: --save-config appears only with the CSV of a run that succeeds", "
     // A run that fails after its work (a non-finite result) leaves neither.
     refused(dir, std::string(cmd) + " --duration 0.2 --rate 10 --v_initial -1e308 --save-config cfg.toml", 1);
   }
+  // Two outputs that are one file would leave only one of them.
+  CHECK(contains(refused(dir, "inverse --duration 0.2 --rate 10 --out x.csv --save-config ./x.csv", 1),
+                 "are the same file"));
   const Run ok = runIn(dir, "inverse --duration 0.2 --rate 10 --out a.csv --save-config cfg.toml");
   CHECK(ok.code == 0);
   CHECK(fs::exists(dir / "a.csv"));
