@@ -11,8 +11,10 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/core/types.hpp"
 
 namespace coopdyn {
@@ -20,9 +22,14 @@ namespace pinned {
 
 /// cos and sin of gamma_j = beta_j - phi (the robots' headings in the beam's
 /// frame), of beta_1 - beta_2, and whether the state lies on the
-/// perpendicular set (both robots perpendicular to the beam).
+/// perpendicular set (both robots perpendicular to the beam). Both sin/cos
+/// pairs come from one sinCos2() (core/sin_cos.hpp: for double, a table and
+/// a polynomial, both angles in one vector register; 2 ulp of 1 from
+/// std::sin and std::cos).
 template <typename Scalar>
 struct BeamFrameTermsT {
+  static constexpr bool kNoThrow = std::is_floating_point<Scalar>::value;
+
   Scalar c1;        ///< cos(beta_1 - phi) = e(beta_1) . e(phi)
   Scalar s1;        ///< sin(beta_1 - phi) = e(beta_1) . n(phi)
   Scalar c2;        ///< cos(beta_2 - phi)
@@ -31,15 +38,9 @@ struct BeamFrameTermsT {
   Scalar sinDelta;  ///< sin(beta_1 - beta_2) = e(beta_1) . n(beta_2)
 
   template <typename Derived>
-  explicit BeamFrameTermsT(const Eigen::MatrixBase<Derived>& q) {
-    using std::cos;
-    using std::sin;
+  explicit BeamFrameTermsT(const Eigen::MatrixBase<Derived>& q) noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
-    const Scalar g1 = q(kBeta1) - q(kPhi), g2 = q(kBeta2) - q(kPhi);
-    c1 = cos(g1);
-    s1 = sin(g1);
-    c2 = cos(g2);
-    s2 = sin(g2);
+    sinCos2(Scalar(q(kBeta1) - q(kPhi)), Scalar(q(kBeta2) - q(kPhi)), s1, c1, s2, c2);
     cosDelta = c1 * c2 + s1 * s2;
     sinDelta = s1 * c2 - c1 * s2;
   }
@@ -49,11 +50,12 @@ struct BeamFrameTermsT {
   /// vanishes, the velocity space has four dimensions instead of three, and
   /// the internal force needs no torque. cos(pi/2) evaluates to 6e-17 in
   /// double, so a state set exactly perpendicular is recognised.
-  bool perpendicular() const {
+  bool perpendicular() const noexcept(kNoThrow) {
     using std::abs;
     return abs(c1) + abs(c2) <= Scalar(16) * std::numeric_limits<Scalar>::epsilon();
   }
 };
+using BeamFrameTerms = BeamFrameTermsT<double>;
 
 }  // namespace pinned
 }  // namespace coopdyn

@@ -24,6 +24,8 @@
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
+#include "coopdyn/pinned/pinned_model.hpp"
+#include "coopdyn/pinned/robot_dynamics.hpp"
 
 namespace coopdyn {
 namespace pinned {
@@ -37,130 +39,57 @@ using ConstraintVectorT = Eigen::Matrix<Scalar, kNumConstraints, 1>;  ///< J_p q
 using ConstraintJacobian = ConstraintJacobianT<double>;
 using ConstraintVector = ConstraintVectorT<double>;
 
-/// The feasibility gradient g (4) in robot velocities: g . nu = 0 on every
-/// motion of the pinned beam; g = (cos gamma_1, 0, -cos gamma_2, 0).
-template <typename Scalar>
-WheelVectorT<Scalar> feasibilityGradient(const BeamFrameTermsT<Scalar>& t) {
-  WheelVectorT<Scalar> g;
-  g << t.c1, Scalar(0), -t.c2, Scalar(0);
-  return g;
-}
+// feasibilityGradient(t), beamRate(p, t, nu), feasibilityBias(p, t, nu):
+// robot_dynamics.hpp. The functions below are wrappers over PinnedStateT
+// (pinned_model.hpp), which says what each computes.
 
-/// phi_dot (rad/s) from robot velocities nu: (v_1 s_1 - v_2 s_2) / l.
-template <typename Scalar, typename Derived>
-Scalar beamRate(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
-                const Eigen::MatrixBase<Derived>& nu) {
-  return (nu(0) * t.s1 - nu(2) * t.s2) / p.l;
-}
-
-/// phi_dot (rad/s) of the pinned beam at (q, q_N_dot).
+/// phi_dot (rad/s) of the pinned beam at (q, q_N_dot): PinnedStateT::beamRate().
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 Scalar beamRate(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                 const Eigen::MatrixBase<DerivedV>& qN_dot) {
-  return pinned::beamRate(p, BeamFrameTermsT<Scalar>(q), robotVelocities(p, qN_dot));
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).beamRate();
 }
 
 /// The speed residual g . nu = v_1 cos(beta_1 - phi) - v_2 cos(beta_2 - phi)
-/// (m/s): the rate at which the wheel speeds q_N_dot would stretch the beam;
-/// zero exactly for feasible wheel speeds.
+/// (m/s), zero exactly for feasible wheel speeds: PinnedStateT::speedResidual().
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 Scalar speedResidual(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                      const Eigen::MatrixBase<DerivedV>& qN_dot) {
-  const BeamFrameTermsT<Scalar> t(q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  return nu(0) * t.c1 - nu(2) * t.c2;
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).speedResidual();
 }
 
-/// The right-hand side b (m/s^2) of the acceleration-level feasibility
-/// condition g . nu_dot = b, from d/dt (g . nu) = 0:
-/// b = v_1 s_1 (omega_1 - phi_dot) - v_2 s_2 (omega_2 - phi_dot).
-template <typename Scalar, typename Derived>
-Scalar feasibilityBias(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
-                       const Eigen::MatrixBase<Derived>& nu) {
-  const Scalar phi_dot = pinned::beamRate(p, t, nu);
-  return nu(0) * t.s1 * (nu(1) - phi_dot) - nu(2) * t.s2 * (nu(3) - phi_dot);
-}
-
-/// The acceleration residual g . nu_dot - b (m/s^2): zero exactly when the
-/// wheel accelerations q_N_ddot keep feasible wheel speeds feasible.
+/// The acceleration residual g . nu_dot - b (m/s^2):
+/// PinnedStateT::accelerationResidual().
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedA>
 Scalar accelerationResidual(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                             const Eigen::MatrixBase<DerivedV>& qN_dot,
                             const Eigen::MatrixBase<DerivedA>& qN_ddot) {
-  const BeamFrameTermsT<Scalar> t(q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  const WheelVectorT<Scalar> nu_dot = robotVelocities(p, qN_ddot);
-  return pinned::feasibilityGradient(t).dot(nu_dot) - pinned::feasibilityBias(p, t, nu);
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).accelerationResidual(qN_ddot);
 }
 
 /// The feasible wheel speeds nearest to q_N_dot (4, rad/s, Euclidean in wheel
-/// speeds): q_N_dot minus its component along T^T g. On the perpendicular set
-/// every wheel speed is feasible and q_N_dot is returned unchanged.
+/// speeds); q_N_dot itself on the perpendicular set: PinnedStateT::feasibleWheelSpeeds().
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 WheelVectorT<Scalar> feasibleWheelSpeeds(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                                          const Eigen::MatrixBase<DerivedV>& qN_dot) {
-  const BeamFrameTermsT<Scalar> t(q);
-  const WheelVectorT<Scalar> w = wheelForces(p, pinned::feasibilityGradient(t));  // residual = w . q_N_dot
-  const WheelVectorT<Scalar> u = qN_dot;
-  if (t.perpendicular()) return u;
-  return u - w * (w.dot(u) / w.squaredNorm());
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).feasibleWheelSpeeds();
 }
 
-/// q_dot (9) of the pinned beam from wheel speeds: M_dot = (v_1 e(beta_1) +
-/// v_2 e(beta_2))/2, phi_dot of beamRate(), beta_j_dot = omega_j, and the
-/// wheel rates themselves. For feasible q_N_dot, J_p q_dot = 0; otherwise
-/// A_j_dot = v_j e(beta_j) -+ (g . nu / 2) e(phi) (the speed residual shared
-/// between the ends).
+/// q_dot (9) of the pinned beam from wheel speeds: PinnedStateT::generalizedVelocity().
 template <typename Scalar, typename DerivedQ, typename DerivedV>
 ConfigurationT<Scalar> generalizedVelocity(const ParametersT<Scalar>& p, const Eigen::MatrixBase<DerivedQ>& q,
                                            const Eigen::MatrixBase<DerivedV>& qN_dot) {
-  using std::cos;
-  using std::sin;
-  const BeamFrameTermsT<Scalar> t(q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  const Scalar half(0.5);
-  ConfigurationT<Scalar> qd;
-  qd(kXM) = half * (nu(0) * cos(q(kBeta1)) + nu(2) * cos(q(kBeta2)));
-  qd(kYM) = half * (nu(0) * sin(q(kBeta1)) + nu(2) * sin(q(kBeta2)));
-  qd(kPhi) = pinned::beamRate(p, t, nu);
-  qd(kBeta1) = nu(1);
-  qd(kBeta2) = nu(3);
-  qd(kAlpha11) = qN_dot(kWheel11);
-  qd(kAlpha21) = qN_dot(kWheel21);
-  qd(kAlpha12) = qN_dot(kWheel12);
-  qd(kAlpha22) = qN_dot(kWheel22);
-  return qd;
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).generalizedVelocity();
 }
 
 /// q_ddot (9) of the pinned beam along a motion with wheel speeds q_N_dot
-/// and accelerations q_N_ddot: the time derivative of generalizedVelocity().
+/// and accelerations q_N_ddot: PinnedStateT::generalizedAcceleration().
 template <typename Scalar, typename DerivedQ, typename DerivedV, typename DerivedA>
 ConfigurationT<Scalar> generalizedAcceleration(const ParametersT<Scalar>& p,
                                                const Eigen::MatrixBase<DerivedQ>& q,
                                                const Eigen::MatrixBase<DerivedV>& qN_dot,
                                                const Eigen::MatrixBase<DerivedA>& qN_ddot) {
-  using std::cos;
-  using std::sin;
-  const BeamFrameTermsT<Scalar> t(q);
-  const WheelVectorT<Scalar> nu = robotVelocities(p, qN_dot);
-  const WheelVectorT<Scalar> a = robotVelocities(p, qN_ddot);
-  const Scalar half(0.5);
-  const Scalar cb1 = cos(q(kBeta1)), sb1 = sin(q(kBeta1));
-  const Scalar cb2 = cos(q(kBeta2)), sb2 = sin(q(kBeta2));
-  const Scalar phi_dot = pinned::beamRate(p, t, nu);
-  const Scalar gamma1_dot = nu(1) - phi_dot, gamma2_dot = nu(3) - phi_dot;
-  ConfigurationT<Scalar> qdd;
-  // d/dt (v e(beta)) = v_dot e(beta) + v omega n(beta), n = (-sin, cos).
-  qdd(kXM) = half * (a(0) * cb1 - nu(0) * nu(1) * sb1 + a(2) * cb2 - nu(2) * nu(3) * sb2);
-  qdd(kYM) = half * (a(0) * sb1 + nu(0) * nu(1) * cb1 + a(2) * sb2 + nu(2) * nu(3) * cb2);
-  qdd(kPhi) = (a(0) * t.s1 + nu(0) * t.c1 * gamma1_dot - a(2) * t.s2 - nu(2) * t.c2 * gamma2_dot) / p.l;
-  qdd(kBeta1) = a(1);
-  qdd(kBeta2) = a(3);
-  qdd(kAlpha11) = qN_ddot(kWheel11);
-  qdd(kAlpha21) = qN_ddot(kWheel21);
-  qdd(kAlpha12) = qN_ddot(kWheel12);
-  qdd(kAlpha22) = qN_ddot(kWheel22);
-  return qdd;
+  return PinnedModelT<Scalar>::unchecked(p).at(q, qN_dot).generalizedAcceleration(qN_ddot);
 }
 
 /// The constraint Jacobian J_p(q) (6x9), J_p q_dot = 0 on every motion of the

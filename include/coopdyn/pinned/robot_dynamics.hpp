@@ -25,14 +25,52 @@
 /// - wheel ij's spin: Iz11 alpha_ij_ddot = tau_ij - r Fx_ij - N_ij f_ij sign.
 /// A pin passes no moment, so each robot's yaw is decoupled from the beam:
 /// K is diagonal in omega_1, omega_2.
+///
+/// These are the building blocks at given BeamFrameTermsT: PinnedStateT
+/// (pinned_model.hpp) evaluates each once per state.
+
+#include <type_traits>
 
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
-#include "coopdyn/pinned/kinematics.hpp"
 
 namespace coopdyn {
 namespace pinned {
+
+/// The feasibility gradient g (4) in robot velocities: g . nu = 0 on every
+/// motion of the pinned beam; g = (cos gamma_1, 0, -cos gamma_2, 0).
+template <typename Scalar>
+WheelVectorT<Scalar> feasibilityGradient(const BeamFrameTermsT<Scalar>& t) {
+  WheelVectorT<Scalar> g;
+  g << t.c1, Scalar(0), -t.c2, Scalar(0);
+  return g;
+}
+
+/// phi_dot (rad/s) from robot velocities nu: (v_1 s_1 - v_2 s_2) / l.
+template <typename Scalar, typename Derived>
+Scalar beamRate(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
+                const Eigen::MatrixBase<Derived>& nu) {
+  return (nu(0) * t.s1 - nu(2) * t.s2) / p.l;
+}
+
+/// The right-hand side b (m/s^2) of the acceleration-level feasibility
+/// condition g . nu_dot = b, from d/dt (g . nu) = 0:
+/// b = v_1 s_1 (omega_1 - phi_dot) - v_2 s_2 (omega_2 - phi_dot).
+template <typename Scalar, typename Derived>
+Scalar feasibilityBias(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
+                       const Eigen::MatrixBase<Derived>& nu) {
+  const Scalar phi_dot = pinned::beamRate(p, t, nu);
+  return nu(0) * t.s1 * (nu(1) - phi_dot) - nu(2) * t.s2 * (nu(3) - phi_dot);
+}
+
+/// w (4, N m per N): the wheel torques one newton of internal force adds,
+/// (r/2) (cos gamma_1, cos gamma_1, -cos gamma_2, -cos gamma_2) = T^T g.
+template <typename Scalar>
+WheelVectorT<Scalar> internalForceTorque(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t) {
+  return wheelForces(p, pinned::feasibilityGradient(t));
+}
 
 /// The constant inertias of the pinned model (kg, kg m^2).
 template <typename Scalar>
@@ -43,7 +81,7 @@ struct RobotInertiasT {
   Scalar beamTurn;     ///< I0z / l^2: the beam's inertia seen through phi_dot = (v_1 s_1 - v_2 s_2)/l
   Scalar mu;           ///< m1 l2 (kg m)
 
-  explicit RobotInertiasT(const ParametersT<Scalar>& p) {
+  explicit RobotInertiasT(const ParametersT<Scalar>& p) noexcept(std::is_floating_point<Scalar>::value) {
     const Scalar spin = Scalar(2) * p.Iz11 / (p.r * p.r);
     translation = p.m1 + Scalar(2) * p.m11 + spin;
     yaw = p.Iz1 + p.m1 * p.l2 * p.l2 + Scalar(2) * p.Ix11 + Scalar(2) * p.m11 * p.l1 * p.l1 +
@@ -53,6 +91,7 @@ struct RobotInertiasT {
     mu = p.m1 * p.l2;
   }
 };
+using RobotInertias = RobotInertiasT<double>;
 
 /// K(q) (4x4, SPD): the pinned beam's inertia in robot velocities,
 /// E = nu^T K nu / 2 on its constraints. Zero but for the diagonal and the

@@ -1,0 +1,412 @@
+#pragma once
+/// @file pinned_model.hpp
+/// @brief The pinned beam as a model you hold, in the shape of the paper's
+/// PaperModelT / PaperStateT (paper/paper_model.hpp) and Pinocchio's
+/// Model/Data split: PinnedModelT is built once from the parameters
+/// (validated once; it keeps the constant inertias of RobotInertiasT), and
+/// PinnedStateT is one evaluation at (q, q_N_dot) that computes the shared
+/// terms once: the sin/cos pairs of gamma_j = beta_j - phi, nu = T q_N_dot,
+/// phi_dot, K(q), h(q, nu), the feasibility row g, its bias b and whether the
+/// state is on the perpendicular set. Every member reads them
+/// (docs/model.md, "The pinned beam").
+///
+///     const coopdyn::pinned::PinnedModel model(p);               // validates p, throws ParameterError
+///     const coopdyn::pinned::PinnedState s = model.at(q, qN_dot);  // one evaluation per state
+///     const coopdyn::WheelVector tau = s.inverseDynamics(qN_ddot);  // zero internal force
+///     const coopdyn::pinned::Forces F = s.forces(qN_ddot, 0.0);
+///
+/// The free functions (pinned::inverseDynamics(p, ...), pinned::forces(p,
+/// ...), ...) are one-line wrappers over these classes.
+///
+/// Evaluation is fixed-size and allocation-free; for double and float it is
+/// noexcept. A PinnedStateT refers to its model: it must not outlive it.
+///
+/// Where PaperStateT's names are kept and the physics differs: the pinned
+/// beam's equations of motion in wheel speeds are
+///     M_N q_N_ddot + bias + s w = Q_N,   w . q_N_ddot = b,   w = T^T g,
+/// with the internal force s (N) as the multiplier of the one feasibility
+/// row, so massMatrix() and bias() alone do not give the torques: the
+/// torques of a motion are a family in s (torqueFamily()). There is no
+/// coriolisMatrix() (h is derived as a vector, not as C nu with the skew
+/// property) and no constraintForces(): the pinned beam's forces are forces().
+
+#include <type_traits>
+
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_velocities.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/sin_cos.hpp"
+#include "coopdyn/core/types.hpp"
+#include "coopdyn/pinned/beam_frame_terms.hpp"
+#include "coopdyn/pinned/robot_dynamics.hpp"
+#include "coopdyn/pinned/solution_types.hpp"
+
+namespace coopdyn {
+namespace pinned {
+
+template <typename Scalar>
+class PinnedStateT;
+
+/// The pinned beam (docs/model.md, "The pinned beam") for one set of parameters.
+template <typename Scalar>
+class PinnedModelT {
+ public:
+  /// True when evaluation cannot throw (double, float).
+  static constexpr bool kNoThrow = std::is_floating_point<Scalar>::value;
+
+  /// Validates p (ParametersT::validate(): throws ParameterError naming the
+  /// field) and keeps the constant inertias.
+  explicit PinnedModelT(const ParametersT<Scalar>& p) : PinnedModelT(p, Unchecked{}) { p.validate(); }
+
+  /// Without validation: for parameters the caller has validated, and for the
+  /// free functions, which are evaluation paths and never throw.
+  static PinnedModelT unchecked(const ParametersT<Scalar>& p) noexcept(kNoThrow) {
+    return PinnedModelT(p, Unchecked{});
+  }
+
+  /// The same model in another scalar (e.g. an AutoDiffScalar), unchecked:
+  /// this one was validated (or made unchecked) already.
+  template <typename NewScalar>
+  PinnedModelT<NewScalar> cast() const {
+    return PinnedModelT<NewScalar>::unchecked(p_.template cast<NewScalar>());
+  }
+
+  /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
+  template <typename DerivedQ, typename DerivedV>
+  PinnedStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
+                          const Eigen::MatrixBase<DerivedV>& qN_dot) const noexcept(kNoThrow) {
+    return PinnedStateT<Scalar>(*this, q, qN_dot);
+  }
+
+  const ParametersT<Scalar>& parameters() const noexcept { return p_; }
+  /// The constant inertias (robot_dynamics.hpp): translation, yaw, beamHalf, beamTurn, mu.
+  const RobotInertiasT<Scalar>& inertias() const noexcept { return k_; }
+
+ private:
+  template <typename>
+  friend class PinnedModelT;
+  struct Unchecked {};
+  PinnedModelT(const ParametersT<Scalar>& p, Unchecked) noexcept(kNoThrow) : p_(p), k_(p) {}
+
+  ParametersT<Scalar> p_;
+  RobotInertiasT<Scalar> k_;
+};
+
+/// One evaluation of the pinned beam at (q, q_N_dot): the shared terms are
+/// computed once, on construction (PinnedModelT::at()).
+template <typename Scalar>
+class PinnedStateT {
+ public:
+  static constexpr bool kNoThrow = PinnedModelT<Scalar>::kNoThrow;
+
+  template <typename DerivedQ, typename DerivedV>
+  PinnedStateT(const PinnedModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+               const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+      : model_(&model),
+        terms_(q),
+        phi_(q(kPhi)),
+        beta1_(q(kBeta1)),
+        beta2_(q(kBeta2)),
+        qN_dot_(qN_dot),
+        nu_(coopdyn::robotVelocities(model.parameters(), qN_dot)),
+        phi_dot_(pinned::beamRate(model.parameters(), terms_, nu_)),
+        K_(pinned::robotInertia(model.inertias(), terms_)),
+        h_(pinned::robotBias(model.parameters(), model.inertias(), terms_, nu_)),
+        g_(pinned::feasibilityGradient(terms_)),
+        b_(pinned::feasibilityBias(model.parameters(), terms_, nu_)),
+        perpendicular_(terms_.perpendicular()) {}
+
+  const PinnedModelT<Scalar>& model() const noexcept { return *model_; }
+  /// The sin/cos pairs of gamma_j = beta_j - phi (beam_frame_terms.hpp).
+  const BeamFrameTermsT<Scalar>& terms() const noexcept { return terms_; }
+  /// q_N_dot (4, rad/s).
+  const WheelVectorT<Scalar>& qN_dot() const noexcept { return qN_dot_; }
+  /// nu = T q_N_dot (4): [v_1, omega_1, v_2, omega_2].
+  const WheelVectorT<Scalar>& robotVelocities() const noexcept { return nu_; }
+  /// K(q) (4x4, SPD): the inertia in robot velocities, E = nu^T K nu / 2.
+  const WheelMatrixT<Scalar>& robotInertia() const noexcept { return K_; }
+  /// h(q, nu) (4): the velocity-product forces in robot velocities.
+  const WheelVectorT<Scalar>& robotBias() const noexcept { return h_; }
+  /// g (4): the feasibility row in robot velocities, g . nu = 0 on every motion.
+  const WheelVectorT<Scalar>& feasibilityGradient() const noexcept { return g_; }
+  /// b (m/s^2): a motion's accelerations meet g . nu_dot = b.
+  const Scalar& feasibilityBias() const noexcept { return b_; }
+  /// phi_dot (rad/s) = (v_1 sin gamma_1 - v_2 sin gamma_2) / l.
+  const Scalar& beamRate() const noexcept { return phi_dot_; }
+  /// On the perpendicular set (BeamFrameTermsT::perpendicular()): g = 0, four
+  /// degrees of freedom, and the internal force needs no torque.
+  bool perpendicular() const noexcept { return perpendicular_; }
+
+  /// M_N = T^T K T (4x4, symmetric positive definite): the pinned beam's
+  /// inertia in wheel speeds, q_N_dot^T M_N q_N_dot / 2 = E on its
+  /// constraints. It is not the whole left-hand side: the equations of
+  /// motion are M_N q_N_ddot + bias() + s w = Q_N with the feasibility row
+  /// w . q_N_ddot = b (w = internalForceTorque(), s the internal force, N),
+  /// so M_N q_N_ddot + bias() + N f sign(q_N_dot) are the torques at s = 0.
+  WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) {
+    return coopdyn::wheelSpaceMatrix(model_->parameters(), K_);
+  }
+
+  /// T^T h (4, N m): the velocity-product torques; q_N_dot . bias() =
+  /// q_N_dot^T M_N_dot q_N_dot / 2 (the power balance).
+  WheelVectorT<Scalar> bias() const noexcept(kNoThrow) {
+    return coopdyn::wheelForces(model_->parameters(), h_);
+  }
+
+  /// w = T^T g (4, N m per N): the torques one newton of internal force adds;
+  /// zero on the perpendicular set.
+  WheelVectorT<Scalar> internalForceTorque() const noexcept(kNoThrow) {
+    return coopdyn::wheelForces(model_->parameters(), g_);
+  }
+
+  /// Q_N = tau - N f sign(q_N_dot) (4, N m), eq. 4.3.
+  /// @param tau wheel driving torques M_ij (4, N m)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedT>
+  WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
+                                         const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+    return coopdyn::projectedGeneralizedForces(model_->parameters(), qN_dot_, tau, width);
+  }
+
+  /// The torque family of a feasible motion with accelerations q_N_ddot:
+  /// tau(s) = T^T (K nu_dot + h + s g) + N f sign(q_N_dot). The motion must
+  /// be feasible (speedResidual() and accelerationResidual(qN_ddot) zero);
+  /// for other inputs the torques are those of the Newton-Euler equations
+  /// with the bodies' accelerations computed from nu, nu_dot as if it were.
+  /// @param qN_ddot wheel accelerations (4, rad/s^2)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  template <typename DerivedA>
+  TorqueFamilyT<Scalar> torqueFamily(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                     const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+    const ParametersT<Scalar>& p = model_->parameters();
+    const WheelVectorT<Scalar> nu_dot = coopdyn::robotVelocities(p, qN_ddot);
+    const WheelVectorT<Scalar> f = K_ * nu_dot + h_;
+    return TorqueFamilyT<Scalar>{
+        coopdyn::wheelForces(p, f) + coopdyn::rollingResistanceTorque(p, qN_dot_, width),
+        internalForceTorque(), perpendicular_};
+  }
+
+  /// Wheel driving torques M_ij (4, N m) of a feasible motion with
+  /// accelerations q_N_ddot, at the internal force the allocation picks
+  /// (zero internal force by default). See torqueFamily().
+  template <typename DerivedA>
+  WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                       const AllocationT<Scalar>& allocation = AllocationT<Scalar>{},
+                                       const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+    const TorqueFamilyT<Scalar> family = torqueFamily(qN_ddot, width);
+    return family.torques(family.internalForce(allocation));
+  }
+
+  /// Solves K nu_dot + s g = T^-T Q_N - h, g . nu_dot = b - k (g . nu) for
+  /// nu_dot and s, and returns q_N_ddot = T^-1 nu_dot with s.
+  ///
+  /// The yaw rows are decoupled (a pin passes no moment). The speeds' 2x2
+  /// block K_v meets the one feasibility row g_v = (cos gamma_1, -cos gamma_2):
+  /// with u = K_v^-1 r and y = K_v^-1 g_v, s = (g_v . u - b) / (g_v . y) and
+  /// v_dot = u - s y, the Udwadia-Kalaba solution. On the perpendicular set
+  /// g_v = 0: the row is void, the pseudo-inverse gives s = 0 and the
+  /// accelerations are the unconstrained ones, so no KKT matrix is inverted
+  /// where it is singular. Near the set s grows like 1/|g_v| when the speeds
+  /// disagree along the beam: the beam resists being stretched.
+  /// @param tau wheel driving torques M_ij (4, N m)
+  /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
+  /// @param stabilization k (1/s) >= 0: Baumgarte's term that makes a speed
+  ///        residual g . nu decay as exp(-k t) instead of persisting; 0 keeps
+  ///        the exact acceleration-level condition (use it for inverse checks)
+  template <typename DerivedT>
+  ForwardSolutionT<Scalar> forwardSolution(const Eigen::MatrixBase<DerivedT>& tau,
+                                           const Scalar& width = Scalar(0),
+                                           const Scalar& stabilization = Scalar(0)) const noexcept(kNoThrow) {
+    const ParametersT<Scalar>& p = model_->parameters();
+    const WheelVectorT<Scalar> rhs = coopdyn::robotForces(p, generalizedForces(tau, width)) - h_;
+    WheelVectorT<Scalar> nu_dot;
+    const Scalar yaw = model_->inertias().yaw;
+    nu_dot(1) = rhs(1) / yaw;
+    nu_dot(3) = rhs(3) / yaw;
+    // The 2x2 speed block by Cramer's rule (K_v is SPD: its diagonal holds the
+    // robots' own masses, its coupling only the beam's).
+    const Scalar K00 = K_(0, 0), K02 = K_(0, 2), K22 = K_(2, 2);
+    const Scalar inverseDet = Scalar(1) / (K00 * K22 - K02 * K02);
+    const Scalar u0 = (K22 * rhs(0) - K02 * rhs(2)) * inverseDet;
+    const Scalar u2 = (K00 * rhs(2) - K02 * rhs(0)) * inverseDet;
+    ForwardSolutionT<Scalar> out;
+    out.perpendicular = perpendicular_;
+    out.internal_force = Scalar(0);
+    if (perpendicular_) {
+      nu_dot(0) = u0;
+      nu_dot(2) = u2;
+    } else {
+      const Scalar g0 = g_(0), g2 = g_(2);
+      const Scalar y0 = (K22 * g0 - K02 * g2) * inverseDet;
+      const Scalar y2 = (K00 * g2 - K02 * g0) * inverseDet;
+      const Scalar b = b_ - stabilization * speedResidual();
+      out.internal_force = (g0 * u0 + g2 * u2 - b) / (g0 * y0 + g2 * y2);
+      nu_dot(0) = u0 - out.internal_force * y0;
+      nu_dot(2) = u2 - out.internal_force * y2;
+    }
+    out.qN_ddot = coopdyn::wheelSpeeds(p, nu_dot);
+    return out;
+  }
+
+  /// Wheel accelerations q_N_ddot (4, rad/s^2) under torques tau; see forwardSolution().
+  template <typename DerivedT>
+  WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
+                                       const Scalar& width = Scalar(0),
+                                       const Scalar& stabilization = Scalar(0)) const noexcept(kNoThrow) {
+    return forwardSolution(tau, width, stabilization).qN_ddot;
+  }
+
+  /// The forces of a feasible motion with accelerations q_N_ddot at internal
+  /// force s, by Newton-Euler of the bodies (robot_dynamics.hpp): the beam's
+  /// equations give F_1 + F_2 and the normal part of F_1 - F_2, s gives its
+  /// axial part; each robot's equations along and across its heading and
+  /// about A_j give its ground forces. The torques tau_ij = Iz11
+  /// alpha_ij_ddot + r Fx_ij + N_ij f_ij sign(alpha_ij_dot) are those of
+  /// inverseDynamics() at the same s. Takes one more sin/cos pair, that of
+  /// phi, for the world-frame F_j.
+  /// @param s internal force (N, tension positive), e.g. TorqueFamilyT::internalForce()
+  template <typename DerivedA>
+  ForcesT<Scalar> forces(const Eigen::MatrixBase<DerivedA>& qN_ddot, const Scalar& s) const
+      noexcept(kNoThrow) {
+    const ParametersT<Scalar>& p = model_->parameters();
+    const BeamFrameTermsT<Scalar>& t = terms_;
+    const WheelVectorT<Scalar> a = coopdyn::robotVelocities(p, qN_ddot);
+    const Scalar v1 = nu_(0), w1 = nu_(1), v2 = nu_(2), w2 = nu_(3);
+    const Scalar half(0.5);
+
+    // Beam: its accelerations in its own frame (e(phi), n(phi)).
+    const Scalar phi_ddot =
+        (a(0) * t.s1 + v1 * t.c1 * (w1 - phi_dot_) - a(2) * t.s2 - v2 * t.c2 * (w2 - phi_dot_)) / p.l;
+    const Scalar aMe = half * (a(0) * t.c1 - v1 * w1 * t.s1 + a(2) * t.c2 - v2 * w2 * t.s2);
+    const Scalar aMn = half * (a(0) * t.s1 + v1 * w1 * t.c1 + a(2) * t.s2 + v2 * w2 * t.c2);
+    const Scalar shared_e = half * p.m0 * aMe, shared_n = half * p.m0 * aMn;
+    const Scalar turn = p.I0z * phi_ddot / p.l;
+    const Scalar F1e = shared_e + s, F1n = shared_n + turn;
+    const Scalar F2e = shared_e - s, F2n = shared_n - turn;
+
+    // Robots: along e(beta_j), across it, and about A_j (the wheels' spin aside).
+    const Scalar mass = p.m1 + Scalar(2) * p.m11;
+    const Scalar mu = model_->inertias().mu;
+    const Scalar yaw = p.Iz1 + mu * p.l2 + Scalar(2) * p.Ix11 + Scalar(2) * p.m11 * p.l1 * p.l1;
+    const Scalar c[2] = {t.c1, t.c2}, sn[2] = {t.s1, t.s2};
+    const Scalar Fe[2] = {F1e, F2e}, Fn[2] = {F1n, F2n};
+    ForcesT<Scalar> out;
+    for (int j = 0; j < 2; ++j) {
+      const Scalar v = nu_(2 * j), w = nu_(2 * j + 1), v_dot = a(2 * j), w_dot = a(2 * j + 1);
+      const Scalar along = Fe[j] * c[j] + Fn[j] * sn[j];    // F_j . e(beta_j)
+      const Scalar across = -Fe[j] * sn[j] + Fn[j] * c[j];  // F_j . n(beta_j)
+      const Scalar sum = along + mass * v_dot + mu * w * w;
+      const Scalar difference = (yaw * w_dot - mu * v * w) / p.l1;
+      out.Fx(2 * j) = half * (sum + difference);
+      out.Fx(2 * j + 1) = half * (sum - difference);
+      out.Fy(j) = across + mass * v * w - mu * w_dot;
+    }
+    Scalar sp, cp;
+    sinCos(phi_, sp, cp);
+    out.F1 << F1e * cp - F1n * sp, F1e * sp + F1n * cp;
+    out.F2 << F2e * cp - F2n * sp, F2e * sp + F2n * cp;
+    out.internal_force = s;
+    out.mu = pinned::frictionDemand(p, out.Fx, out.Fy);
+    return out;
+  }
+
+  /// E = nu^T K nu / 2 (J): eq. 3.8 along q_dot = generalizedVelocity().
+  Scalar kineticEnergy() const noexcept(kNoThrow) { return nu_.dot(K_ * nu_) / Scalar(2); }
+
+  /// dE/dt (W) along (q, q_N_dot, q_N_ddot): nu . (K nu_dot + h), the rate of
+  /// kineticEnergy() because nu . h = nu^T K_dot nu / 2. On a feasible motion
+  /// it equals tau(s) . q_N_dot minus the resistance power for every s (the
+  /// internal force does no work: s g . nu = 0).
+  template <typename DerivedA>
+  Scalar kineticEnergyRate(const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+    return nu_.dot(K_ * coopdyn::robotVelocities(model_->parameters(), qN_ddot) + h_);
+  }
+
+  /// The speed residual g . nu = v_1 cos gamma_1 - v_2 cos gamma_2 (m/s): the
+  /// rate at which q_N_dot would stretch the beam; zero exactly for feasible
+  /// wheel speeds.
+  Scalar speedResidual() const noexcept(kNoThrow) { return nu_(0) * terms_.c1 - nu_(2) * terms_.c2; }
+
+  /// The acceleration residual g . nu_dot - b (m/s^2): zero exactly when the
+  /// wheel accelerations q_N_ddot keep feasible wheel speeds feasible.
+  template <typename DerivedA>
+  Scalar accelerationResidual(const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+    return g_.dot(coopdyn::robotVelocities(model_->parameters(), qN_ddot)) - b_;
+  }
+
+  /// The feasible wheel speeds nearest to q_N_dot (4, rad/s, Euclidean in
+  /// wheel speeds): q_N_dot minus its component along w = T^T g. On the
+  /// perpendicular set every wheel speed is feasible: q_N_dot unchanged.
+  WheelVectorT<Scalar> feasibleWheelSpeeds() const noexcept(kNoThrow) {
+    if (perpendicular_) return qN_dot_;
+    const WheelVectorT<Scalar> w = internalForceTorque();  // residual = w . q_N_dot
+    return qN_dot_ - w * (w.dot(qN_dot_) / w.squaredNorm());
+  }
+
+  /// q_dot (9): M_dot = (v_1 e(beta_1) + v_2 e(beta_2))/2, phi_dot of
+  /// beamRate(), beta_j_dot = omega_j, and the wheel rates themselves. For
+  /// feasible q_N_dot, J_p q_dot = 0; otherwise A_j_dot = v_j e(beta_j) -+
+  /// (g . nu / 2) e(phi) (the speed residual shared between the ends). Takes
+  /// the sin/cos pairs of beta_1, beta_2.
+  ConfigurationT<Scalar> generalizedVelocity() const noexcept(kNoThrow) {
+    Scalar sb1, cb1, sb2, cb2;
+    sinCos2(beta1_, beta2_, sb1, cb1, sb2, cb2);
+    const Scalar half(0.5);
+    ConfigurationT<Scalar> qd;
+    qd(kXM) = half * (nu_(0) * cb1 + nu_(2) * cb2);
+    qd(kYM) = half * (nu_(0) * sb1 + nu_(2) * sb2);
+    qd(kPhi) = phi_dot_;
+    qd(kBeta1) = nu_(1);
+    qd(kBeta2) = nu_(3);
+    qd(kAlpha11) = qN_dot_(kWheel11);
+    qd(kAlpha21) = qN_dot_(kWheel21);
+    qd(kAlpha12) = qN_dot_(kWheel12);
+    qd(kAlpha22) = qN_dot_(kWheel22);
+    return qd;
+  }
+
+  /// q_ddot (9) along a motion with accelerations q_N_ddot: the time
+  /// derivative of generalizedVelocity().
+  template <typename DerivedA>
+  ConfigurationT<Scalar> generalizedAcceleration(const Eigen::MatrixBase<DerivedA>& qN_ddot) const
+      noexcept(kNoThrow) {
+    const BeamFrameTermsT<Scalar>& t = terms_;
+    const WheelVectorT<Scalar> a = coopdyn::robotVelocities(model_->parameters(), qN_ddot);
+    Scalar sb1, cb1, sb2, cb2;
+    sinCos2(beta1_, beta2_, sb1, cb1, sb2, cb2);
+    const Scalar half(0.5);
+    const Scalar gamma1_dot = nu_(1) - phi_dot_, gamma2_dot = nu_(3) - phi_dot_;
+    ConfigurationT<Scalar> qdd;
+    // d/dt (v e(beta)) = v_dot e(beta) + v omega n(beta), n = (-sin, cos).
+    qdd(kXM) = half * (a(0) * cb1 - nu_(0) * nu_(1) * sb1 + a(2) * cb2 - nu_(2) * nu_(3) * sb2);
+    qdd(kYM) = half * (a(0) * sb1 + nu_(0) * nu_(1) * cb1 + a(2) * sb2 + nu_(2) * nu_(3) * cb2);
+    qdd(kPhi) = (a(0) * t.s1 + nu_(0) * t.c1 * gamma1_dot - a(2) * t.s2 - nu_(2) * t.c2 * gamma2_dot) /
+                model_->parameters().l;
+    qdd(kBeta1) = a(1);
+    qdd(kBeta2) = a(3);
+    qdd(kAlpha11) = qN_ddot(kWheel11);
+    qdd(kAlpha21) = qN_ddot(kWheel21);
+    qdd(kAlpha12) = qN_ddot(kWheel12);
+    qdd(kAlpha22) = qN_ddot(kWheel22);
+    return qdd;
+  }
+
+ private:
+  const PinnedModelT<Scalar>* model_;
+  BeamFrameTermsT<Scalar> terms_;
+  Scalar phi_, beta1_, beta2_;
+  WheelVectorT<Scalar> qN_dot_;
+  WheelVectorT<Scalar> nu_;
+  Scalar phi_dot_;
+  WheelMatrixT<Scalar> K_;
+  WheelVectorT<Scalar> h_;
+  WheelVectorT<Scalar> g_;
+  Scalar b_;
+  bool perpendicular_;
+};
+
+using PinnedModel = PinnedModelT<double>;
+using PinnedState = PinnedStateT<double>;
+
+}  // namespace pinned
+}  // namespace coopdyn

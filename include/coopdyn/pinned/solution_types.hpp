@@ -1,0 +1,120 @@
+#pragma once
+/// @file solution_types.hpp
+/// @brief What the pinned-beam evaluations return (pinned_model.hpp): the
+/// allocation rule of the internal force and the torque family it picks
+/// from, the forward solution, the forces of a motion and each wheel's
+/// friction demand (docs/model.md, "The pinned beam").
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
+
+namespace coopdyn {
+namespace pinned {
+
+/// How inverse dynamics chooses the internal force s.
+enum class AllocationRule {
+  kZeroInternalForce,  ///< s = 0: F_1 . e(phi) = F_2 . e(phi) (the grasp-matrix pseudo-inverse)
+  kInternalForce,      ///< a prescribed s (N, tension positive)
+  kMinimumTorque       ///< the s that minimises |tau| (s = 0 on the perpendicular set)
+};
+
+/// An allocation rule and, for kInternalForce, its internal force.
+template <typename Scalar>
+struct AllocationT {
+  AllocationRule rule = AllocationRule::kZeroInternalForce;
+  Scalar internal_force = Scalar(0);  ///< s (N, tension positive), used by kInternalForce
+
+  static AllocationT zeroInternalForce() { return AllocationT{}; }
+  static AllocationT prescribedInternalForce(const Scalar& s) {
+    return AllocationT{AllocationRule::kInternalForce, s};
+  }
+  static AllocationT minimumTorque() { return AllocationT{AllocationRule::kMinimumTorque, Scalar(0)}; }
+};
+using Allocation = AllocationT<double>;
+
+/// The torques at zero internal force, and the internal-force direction:
+/// the whole family of one motion, tau(s) = zero_internal + s * per_newton.
+template <typename Scalar>
+struct TorqueFamilyT {
+  static constexpr bool kNoThrow = std::is_floating_point<Scalar>::value;
+
+  WheelVectorT<Scalar> zero_internal;  ///< tau(0) (N m), resistance included
+  WheelVectorT<Scalar> per_newton;     ///< w = T^T g (N m per N), pinned::internalForceTorque()
+  bool perpendicular;                  ///< on the perpendicular set (w = 0 to rounding)
+
+  /// The internal force (N) that the rule picks.
+  Scalar internalForce(const AllocationT<Scalar>& allocation) const noexcept(kNoThrow) {
+    switch (allocation.rule) {
+      case AllocationRule::kInternalForce:
+        return allocation.internal_force;
+      case AllocationRule::kMinimumTorque:
+        // argmin_s |tau(0) + s w|^2; on the perpendicular set every s gives
+        // the same torques and s = 0 is the least internal force.
+        return perpendicular ? Scalar(0) : Scalar(-zero_internal.dot(per_newton) / per_newton.squaredNorm());
+      case AllocationRule::kZeroInternalForce:
+      default:
+        return Scalar(0);
+    }
+  }
+  /// tau(s) (N m).
+  WheelVectorT<Scalar> torques(const Scalar& s) const noexcept(kNoThrow) {
+    return zero_internal + s * per_newton;
+  }
+};
+using TorqueFamily = TorqueFamilyT<double>;
+
+/// Wheel accelerations and the internal force that produces them.
+template <typename Scalar>
+struct ForwardSolutionT {
+  WheelVectorT<Scalar> qN_ddot;  ///< wheel accelerations (4, rad/s^2)
+  Scalar internal_force;         ///< s (N, tension positive); 0 on the perpendicular set
+  bool perpendicular;            ///< the state is on the perpendicular set
+};
+using ForwardSolution = ForwardSolutionT<double>;
+
+/// The forces of one motion at one internal force. Wheel-indexed vectors are
+/// ordered as q_N: [11, 21, 12, 22] (wheel i of robot j, wheel 1 the right).
+template <typename Scalar>
+struct ForcesT {
+  Eigen::Matrix<Scalar, 2, 1> F1;  ///< force of robot 1 on the beam at A_1 (N, world frame)
+  Eigen::Matrix<Scalar, 2, 1> F2;  ///< force of robot 2 on the beam at A_2 (N, world frame)
+  Scalar internal_force;           ///< s = (F_1 - F_2) . e(phi) / 2 (N, tension positive)
+  WheelVectorT<Scalar> Fx;         ///< ground force on each wheel along its robot's heading e(beta_j) (N)
+  Eigen::Matrix<Scalar, 2, 1> Fy;  ///< lateral ground force on robot j along n(beta_j) (N)
+  WheelVectorT<Scalar> mu;         ///< friction demand |(Fx_ij, Fy_ij)| / N_ij of each wheel
+};
+using Forces = ForcesT<double>;
+
+/// The least friction coefficient at which each wheel does not slip,
+/// mu_ij = |(Fx_ij, Fy_ij)| / N_ij, with robot j's lateral force Fy_j shared
+/// between its wheels in proportion to N_1j, N_2j (the split is statically
+/// indeterminate; equally where both loads are zero). A wheel without load
+/// that carries a force demands +inf; one that carries none demands 0.
+template <typename Scalar>
+WheelVectorT<Scalar> frictionDemand(const ParametersT<Scalar>& p, const WheelVectorT<Scalar>& Fx,
+                                    const Eigen::Matrix<Scalar, 2, 1>& Fy) {
+  using std::sqrt;
+  WheelVectorT<Scalar> mu;
+  for (int j = 0; j < 2; ++j) {
+    const Scalar load = p.N(2 * j) + p.N(2 * j + 1);
+    for (int i = 0; i < 2; ++i) {
+      const int w = 2 * j + i;
+      const Scalar share = load > Scalar(0) ? Scalar(p.N(w) / load) : Scalar(0.5);
+      const Scalar lateral = share * Fy(j);
+      const Scalar force = sqrt(Fx(w) * Fx(w) + lateral * lateral);
+      if (p.N(w) > Scalar(0)) {
+        mu(w) = force / p.N(w);
+      } else {
+        mu(w) = force > Scalar(0) ? Scalar(std::numeric_limits<double>::infinity()) : Scalar(0);
+      }
+    }
+  }
+  return mu;
+}
+
+}  // namespace pinned
+}  // namespace coopdyn
