@@ -5,6 +5,9 @@
 // 10x10 linear solve, and the KKT system [M J_p^T; J_p 0] (15x15) for forward
 // dynamics. Inputs are feasible states of the pinned beam, pre-generated and
 // cycled; each variant is checked against the closed form before timing.
+// The model class (pinned_model.hpp, model built once, one PinnedState per
+// state) beside the free functions and beside the paper's model class, and
+// everything at one state (M_N, bias, torques, forces, E) both ways.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -57,6 +60,24 @@ const std::vector<PinnedState>& pinnedStates() {
   static const std::vector<PinnedState> states = makePinnedStates(benchParameters());
   return states;
 }
+
+const pinned::PinnedModel& pinnedModel() {
+  static const pinned::PinnedModel model(benchParameters());
+  return model;
+}
+
+const coopdyn::PaperModel& paperModel() {
+  static const coopdyn::PaperModel model(benchParameters());
+  return model;
+}
+
+/// Everything a controller or a motor sizing reads at one state.
+struct PinnedEverything {
+  coopdyn::WheelMatrix MN;
+  WheelVector bias, tau;
+  pinned::Forces forces;
+  double energy;
+};
 
 template <typename F>
 void addPinned(const std::string& name, F f) {
@@ -243,6 +264,13 @@ bool checkPinned() {
     lib << F.F1, F.F2, F.Fx, F.Fy;
     check("pinned Newton-Euler forces", genericNewtonEulerForces(p, s, 0.0), lib);
     check("pinned KKT forward", genericKktForward(p, s), pinned::forwardDynamics(p, s.q, s.qN_dot, s.tau));
+    const pinned::PinnedState st = pinnedModel().at(s.q, s.qN_dot);
+    check("pinned model class inverse", st.inverseDynamics(s.qN_ddot), zero);
+    check("pinned model class forward", st.forwardDynamics(s.tau), genericKktForward(p, s));
+    Eigen::Matrix<double, 10, 1> mc;
+    const pinned::Forces G = st.forces(s.qN_ddot, 0.0);
+    mc << G.F1, G.F2, G.Fx, G.Fy;
+    check("pinned model class forces", mc, genericNewtonEulerForces(p, s, 0.0));
   }
   return check.ok();
 }
@@ -255,6 +283,14 @@ void registerPinned() {
   addPinned("pinned_inverse_dynamics/closed_form_min_torque", [&p](const PinnedState& s) -> WheelVector {
     return pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, pinned::Allocation::minimumTorque());
   });
+  const pinned::PinnedModel& m = pinnedModel();
+  const coopdyn::PaperModel& paper = paperModel();
+  addPinned("pinned_inverse_dynamics/model_class", [&m](const PinnedState& s) -> WheelVector {
+    return m.at(s.q, s.qN_dot).inverseDynamics(s.qN_ddot);
+  });
+  addPinned("pinned_inverse_dynamics/paper_model_class", [&paper](const PinnedState& s) -> WheelVector {
+    return paper.at(s.q, s.qN_dot).inverseDynamics(s.qN_ddot);
+  });
   addPinned("pinned_inverse_dynamics/paper_closed_form", [&p](const PinnedState& s) -> WheelVector {
     return coopdyn::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot);
   });
@@ -265,6 +301,11 @@ void registerPinned() {
   addPinned("pinned_forward_dynamics/closed_form", [&p](const PinnedState& s) -> WheelVector {
     return pinned::forwardDynamics(p, s.q, s.qN_dot, s.tau);
   });
+  addPinned("pinned_forward_dynamics/model_class",
+            [&m](const PinnedState& s) -> WheelVector { return m.at(s.q, s.qN_dot).forwardDynamics(s.tau); });
+  addPinned("pinned_forward_dynamics/paper_model_class", [&paper](const PinnedState& s) -> WheelVector {
+    return paper.at(s.q, s.qN_dot).forwardDynamics(s.tau);
+  });
   addPinned("pinned_forward_dynamics/paper_closed_form", [&p](const PinnedState& s) -> WheelVector {
     return coopdyn::forwardDynamics(p, s.q, s.qN_dot, s.tau);
   });
@@ -272,6 +313,24 @@ void registerPinned() {
             [&p](const PinnedState& s) -> WheelVector { return genericKktForward(p, s); });
   addPinned("pinned_forces/closed_form", [&p](const PinnedState& s) -> pinned::Forces {
     return pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, 0.0);
+  });
+  addPinned("pinned_forces/model_class", [&m](const PinnedState& s) -> pinned::Forces {
+    return m.at(s.q, s.qN_dot).forces(s.qN_ddot, 0.0);
+  });
+  addPinned("pinned_everything/model_class", [&m](const PinnedState& s) -> PinnedEverything {
+    const pinned::PinnedState st = m.at(s.q, s.qN_dot);
+    return {st.massMatrix(), st.bias(), st.inverseDynamics(s.qN_ddot), st.forces(s.qN_ddot, 0.0),
+            st.kineticEnergy()};
+  });
+  // M_N and the bias have no free function of their own: T^T K T and T^T h
+  // from the building blocks, as a caller wrote them before the class.
+  addPinned("pinned_everything/closed_form", [&p](const PinnedState& s) -> PinnedEverything {
+    const pinned::BeamFrameTerms t(s.q);
+    const pinned::RobotInertias k(p);
+    return {coopdyn::wheelSpaceMatrix(p, pinned::robotInertia(k, t)),
+            coopdyn::wheelForces(p, pinned::robotBias(p, k, t, coopdyn::robotVelocities(p, s.qN_dot))),
+            pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot),
+            pinned::forces(p, s.q, s.qN_dot, s.qN_ddot, 0.0), pinned::kineticEnergy(p, s.q, s.qN_dot)};
   });
   addPinned("pinned_forces/generic_newton_euler", [&p](const PinnedState& s) -> Eigen::Matrix<double, 10, 1> {
     return genericNewtonEulerForces(p, s, 0.0);

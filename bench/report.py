@@ -200,7 +200,9 @@ def main(argv):
             paper = v.startswith("paper")
             pinned_rows.append([ev.replace("pinned_", "").replace("_", " "), v.replace("_", " "), fmt_time(t),
                                 "-" if v == "closed_form" else
-                                (f"pinned : paper {closed / t:.2f}x (target <= 2)" if paper else
+                                (f"pinned class : paper class {med[f'{ev}/model_class'] / t:.2f}x (target <= 2)"
+                                 if v == "paper_model_class" and f"{ev}/model_class" in med else
+                                 f"pinned : paper {closed / t:.2f}x (target <= 2)" if paper else
                                  f"generic : pinned {t / closed:.1f}x (target >= 10)" if v.startswith("generic") else
                                  f"{t / closed:.2f}x the closed form")])
             shown.add(f"{ev}/{v}")
@@ -208,6 +210,11 @@ def main(argv):
         out.append("")
         out.append("pinned beam (bench_pinned.cpp; feasible states of the pinned beam):")
         out.extend(table(["evaluation", "variant", "median", "ratio"], pinned_rows, markdown))
+    pe_mc, pe_ff = med.get("pinned_everything/model_class"), med.get("pinned_everything/closed_form")
+    if pe_mc is not None:
+        out.append(f"pinned everything at one state (M_N, bias, torques, forces, E): model class {fmt_time(pe_mc)}, "
+                   f"the free functions {fmt_time(pe_ff)}")
+        shown |= {"pinned_everything/model_class", "pinned_everything/closed_form"}
     # Everything a controller reads at one state (M_N, bias, torques, lambda, E).
     every_mc, every_ff = med.get("everything/model_class"), med.get("everything/closed_form")
     if every_mc is not None:
