@@ -26,7 +26,7 @@
 #include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "generic_dynamic.hpp"
 #include "generic_fixed.hpp"
@@ -110,13 +110,13 @@ void registerCore() {
       [&p](const State& s) -> WheelMatrix { return coopdyn::projectedMassMatrix(p, s.q); });
   add("M_N/generic_dynamic", [&p](const State& s) -> MatrixXd { return dyn::projectedMassMatrix(p, s.qX); });
   add("M_N/generic_fixed",
-      [&p](const State& s) -> WheelMatrix { return coopdyn::reference::projectedMassMatrix(p, s.q); });
+      [&p](const State& s) -> WheelMatrix { return coopdyn::generic::projectedMassMatrix(p, s.q); });
   add("C_N/closed_form",
       [&p](const State& s) -> WheelMatrix { return coopdyn::projectedCoriolisMatrix(p, s.q, s.qN_dot); });
   add("C_N/generic_dynamic",
       [&p](const State& s) -> MatrixXd { return dyn::projectedCoriolisMatrix(p, s.qX, s.qN_dotX); });
   add("C_N/generic_fixed", [&p](const State& s) -> WheelMatrix {
-    return coopdyn::reference::projectedCoriolisMatrix(p, s.q, s.qN_dot);
+    return coopdyn::generic::projectedCoriolisMatrix(p, s.q, s.qN_dot);
   });
   add("C_N_qN_dot/closed_form",
       [&p](const State& s) -> WheelVector { return coopdyn::projectedBias(p, s.q, s.qN_dot); });
@@ -214,10 +214,10 @@ bool checkCore() {
     check("C", dyn::coriolisMatrix(p, s.qX, s.q_dotX), coopdyn::coriolisMatrix(p, s.q, s.q_dot));
     const WheelMatrix MN = coopdyn::projectedMassMatrix(p, s.q);
     check("M_N dynamic", dyn::projectedMassMatrix(p, s.qX), MN);
-    check("M_N fixed", coopdyn::reference::projectedMassMatrix(p, s.q), MN);
+    check("M_N fixed", coopdyn::generic::projectedMassMatrix(p, s.q), MN);
     const WheelMatrix CN = coopdyn::projectedCoriolisMatrix(p, s.q, s.qN_dot);
     check("C_N dynamic", dyn::projectedCoriolisMatrix(p, s.qX, s.qN_dotX), CN);
-    check("C_N fixed", coopdyn::reference::projectedCoriolisMatrix(p, s.q, s.qN_dot), CN);
+    check("C_N fixed", coopdyn::generic::projectedCoriolisMatrix(p, s.q, s.qN_dot), CN);
     const WheelVector h = coopdyn::projectedBias(p, s.q, s.qN_dot);
     check("C_N q_N_dot dynamic", dyn::projectedBias(p, s.qX, s.qN_dotX), h);
     check("C_N q_N_dot fixed", fix::projectedBias(p, s.q, s.qN_dot), h);

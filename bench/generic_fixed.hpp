@@ -1,6 +1,6 @@
 #pragma once
-// The same generic formulation with fixed-size matrices: coopdyn::reference
-// (include/coopdyn/paper/reference_dynamics.hpp) and the obvious compositions of
+// The same generic formulation with fixed-size matrices: coopdyn::generic
+// (include/coopdyn/paper/generic_products.hpp) and the obvious compositions of
 // it with coopdyn's 9x9 M and C. The "generic fixed" column.
 
 #include <Eigen/Cholesky>
@@ -8,7 +8,7 @@
 #include "coopdyn/core/generalized_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/core/parameters.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/types.hpp"
 
@@ -24,7 +24,7 @@ using coopdyn::WheelMatrix;
 using coopdyn::WheelVector;
 
 inline WheelVector projectedBias(const Parameters& p, const Configuration& q, const WheelVector& qN_dot) {
-  return coopdyn::reference::projectedCoriolisMatrix(p, q, qN_dot) * qN_dot;
+  return coopdyn::generic::projectedCoriolisMatrix(p, q, qN_dot) * qN_dot;
 }
 
 inline WheelVector projectedGeneralizedForces(const Parameters& p, const Configuration& q,
@@ -34,15 +34,15 @@ inline WheelVector projectedGeneralizedForces(const Parameters& p, const Configu
 
 inline WheelVector inverseDynamics(const Parameters& p, const Configuration& q, const WheelVector& qN_dot,
                                    const WheelVector& qN_ddot) {
-  return coopdyn::reference::projectedMassMatrix(p, q) * qN_ddot +
-         coopdyn::reference::projectedCoriolisMatrix(p, q, qN_dot) * qN_dot +
+  return coopdyn::generic::projectedMassMatrix(p, q) * qN_ddot +
+         coopdyn::generic::projectedCoriolisMatrix(p, q, qN_dot) * qN_dot +
          coopdyn::rollingResistanceTorque(p, qN_dot);
 }
 
 inline WheelVector forwardDynamics(const Parameters& p, const Configuration& q, const WheelVector& qN_dot,
                                    const WheelVector& tau) {
   const WheelVector rhs = projectedGeneralizedForces(p, q, qN_dot, tau) - projectedBias(p, q, qN_dot);
-  return Eigen::LLT<WheelMatrix>(coopdyn::reference::projectedMassMatrix(p, q)).solve(rhs);
+  return Eigen::LLT<WheelMatrix>(coopdyn::generic::projectedMassMatrix(p, q)).solve(rhs);
 }
 
 /// lambda by least squares, (J J^T) lambda = J (M q_ddot + C q_dot - Q).

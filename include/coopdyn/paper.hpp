@@ -11,4 +11,4 @@
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/constraint_forces.hpp"
 #include "coopdyn/paper/energy.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"

@@ -1,3 +1,3 @@
 #pragma once
-// Forwarding header: reference_dynamics.hpp moved to coopdyn/paper/reference_dynamics.hpp (include that path).
-#include "coopdyn/paper/reference_dynamics.hpp"
+// Forwarding header: reference_dynamics.hpp moved to coopdyn/paper/generic_products.hpp (include that path).
+#include "coopdyn/paper/generic_products.hpp"

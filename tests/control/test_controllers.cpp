@@ -8,7 +8,7 @@
 #include "coopdyn/control/controllers.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "coopdyn/control/regressor.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
@@ -72,8 +72,8 @@ TEST_CASE("Slotine-Li with an exact model imposes M_N s_dot + C_N s + K_D s = 0"
     const WheelVector a = forwardDynamics(p, q, u, tau, width);
     const SlidingTerms t = slidingTerms(q, u, ref, lambda);
     // Generic products as the independent reference.
-    const WheelVector residual = reference::projectedMassMatrix(p, q) * (a - t.qNr_ddot) +
-                                 reference::projectedCoriolisMatrix(p, q, u) * t.s + kD.cwiseProduct(t.s);
+    const WheelVector residual = generic::projectedMassMatrix(p, q) * (a - t.qNr_ddot) +
+                                 generic::projectedCoriolisMatrix(p, q, u) * t.s + kD.cwiseProduct(t.s);
     worst = std::max(worst, residual.norm() / tau.norm());
   }
   INFO("worst residual / |tau| " << worst);
@@ -156,7 +156,7 @@ TEST_CASE("the Lyapunov function is s^T M_N s / 2 + theta_err^T Gamma^-1 theta_e
   const DynamicParameters theta_hat = dynamicParameters(rng.parameters());
   const WheelVector s = slidingTerms(q, u, ref, lambda).s;
   const DynamicParameters err = theta_hat - dynamicParameters(p);
-  const double expected = 0.5 * s.dot(reference::projectedMassMatrix(p, q) * s) +
+  const double expected = 0.5 * s.dot(generic::projectedMassMatrix(p, q) * s) +
                           0.5 * err.dot(gamma.cwiseInverse().asDiagonal() * err);
   CHECK(asl.lyapunov(p, q, u, ref, theta_hat) == Approx(expected).epsilon(1e-12));
 }

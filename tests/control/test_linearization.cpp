@@ -8,7 +8,7 @@
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/control/linearization.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
@@ -98,6 +98,6 @@ TEST_CASE("A and B have the structure of the model", "[linearization]") {
   for (int c : {kXM, kYM, kAlpha11, kAlpha21, kAlpha12, kAlpha22}) CHECK(lin.A.col(c).isZero(0.0));
   // The torques act on accelerations only, through M_N^-1 (Q_N = tau - N f sign).
   CHECK(lin.B.topRows<9>().isZero(0.0));
-  const WheelMatrix MinvRef = reference::projectedMassMatrix(p, q).inverse();
+  const WheelMatrix MinvRef = generic::projectedMassMatrix(p, q).inverse();
   CHECK(coopdyn_test::relativeError(lin.B.bottomRows<4>(), MinvRef) < 1e-12);
 }

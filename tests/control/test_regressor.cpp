@@ -6,7 +6,7 @@
 
 #include "coopdyn/core/generalized_dynamics.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
-#include "coopdyn/paper/reference_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "coopdyn/control/regressor.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "support/autodiff.hpp"
@@ -65,8 +65,8 @@ TEST_CASE("the reference form is M_N qNr_ddot + C_N(q, qN_dot) qNr_dot + N f sig
     const Configuration q = rng.configuration();
     const WheelVector u = rng.wheelSpeeds(), ur = rng.wheelSpeeds(), ar = rng.wheelAccelerations();
     const double width = (k % 2 == 0) ? 0.0 : rng.uniform(0.01, 30.0);
-    const WheelVector expected = reference::projectedMassMatrix(p, q) * ar +
-                                 reference::projectedCoriolisMatrix(p, q, u) * ur +
+    const WheelVector expected = generic::projectedMassMatrix(p, q) * ar +
+                                 generic::projectedCoriolisMatrix(p, q, u) * ur +
                                  rollingResistanceTorque(p, u, width);
     const WheelVector y = referenceRegressor(p, q, u, ur, ar, width) * dynamicParameters(p);
     worst = std::max(worst, relativeError(y, expected));

@@ -26,7 +26,7 @@ double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, c
   sum += constraintForces(p, q, u, a).sum();
   sum += projectedKineticEnergy(p, q, u) + kineticEnergyRate(p, q, u, a) + torquePower(u, tau) +
          resistancePower(p, u);
-  sum += reference::projectedMassMatrix(p, q).sum() + reference::projectedCoriolisMatrix(p, q, u).sum();
+  sum += generic::projectedMassMatrix(p, q).sum() + generic::projectedCoriolisMatrix(p, q, u).sum();
   return static_cast<double>(sum);
 }
 

@@ -18,6 +18,7 @@
 #include "coopdyn/constraint_forces.hpp"
 #include "coopdyn/energy.hpp"
 #include "coopdyn/reference_dynamics.hpp"
+#include "coopdyn/paper/reference_dynamics.hpp"
 #include "coopdyn/velocity_profile.hpp"
 #include "coopdyn/path.hpp"
 #include "coopdyn/formation_kinematics.hpp"
@@ -35,4 +36,14 @@ TEST_CASE("the old flat include paths still name the library's entities", "[core
   // which vanishes at zero wheel speed.
   const coopdyn::WheelVector tau = coopdyn::inverseDynamics(p, q, zero, zero);
   CHECK(tau.isZero(0.0));
+}
+
+TEST_CASE("the generic products keep their former namespace name coopdyn::reference", "[core][layers]") {
+  const coopdyn::Parameters p = coopdyn::Parameters::defaults();
+  coopdyn::Configuration q = coopdyn::Configuration::Zero();
+  q(coopdyn::kBeta1) = 0.3;
+  const coopdyn::WheelMatrix viaGeneric = coopdyn::generic::projectedMassMatrix(p, q);
+  const coopdyn::WheelMatrix viaOldName = coopdyn::reference::projectedMassMatrix(p, q);
+  CHECK(viaGeneric == viaOldName);
+  CHECK(viaGeneric(0, 0) > 0.0);
 }

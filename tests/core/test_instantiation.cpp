@@ -54,8 +54,8 @@ bool instantiateAll() {
         generalizedForces(p, u, u).sum() + inverseDynamics(p, q, u, u).sum() +
         forwardDynamics(p, q, u, u).sum() + constraintForces(p, q, u, u).sum() +
         projectedKineticEnergy(p, q, u) + kineticEnergyRate(p, q, u, u) + torquePower(u, u) +
-        resistancePower(p, u) + reference::projectedMassMatrix(p, q).sum() +
-        reference::projectedCoriolisMatrix(p, q, u).sum();
+        resistancePower(p, u) + generic::projectedMassMatrix(p, q).sum() +
+        generic::projectedCoriolisMatrix(p, q, u).sum();
   return std::isfinite(static_cast<double>(s));
 }
 

@@ -18,15 +18,15 @@ using coopdyn_test::Tolerance;
 namespace {
 
 // What the model class is compared with at one state, from the generic
-// products of reference_dynamics.hpp and the 9x9 matrices.
+// products of generic_products.hpp and the 9x9 matrices.
 template <typename S>
 struct Reference {
   WheelMatrixT<S> MN, CN;
   WheelVectorT<S> resistance;
 
   Reference(const ParametersT<S>& p, const ConfigurationT<S>& q, const WheelVectorT<S>& u)
-      : MN(reference::projectedMassMatrix(p, q)),
-        CN(reference::projectedCoriolisMatrix(p, q, u)),
+      : MN(generic::projectedMassMatrix(p, q)),
+        CN(generic::projectedCoriolisMatrix(p, q, u)),
         resistance(rollingResistanceTorque(p, u)) {}
 };
 
@@ -139,8 +139,8 @@ TEST_CASE("a PaperState in an autodiff scalar has the generic products' values a
     const ConfigurationT<TimeAD> qt = coopdyn_test::alongTime<9>(q, generalizedVelocity(pd, q, u));
     const WheelVectorT<TimeAD> ut = coopdyn_test::alongTime<4>(u, a), at = coopdyn_test::alongTime<4>(a, j);
     const PaperStateT<TimeAD> s = model.at(qt, ut);
-    const WheelMatrixT<TimeAD> MN = reference::projectedMassMatrix(p, qt);
-    const WheelMatrixT<TimeAD> CN = reference::projectedCoriolisMatrix(p, qt, ut);
+    const WheelMatrixT<TimeAD> MN = generic::projectedMassMatrix(p, qt);
+    const WheelMatrixT<TimeAD> CN = generic::projectedCoriolisMatrix(p, qt, ut);
     const WheelVectorT<TimeAD> tauRef = MN * at + CN * ut;  // resistance: zero derivative, checked above
     const WheelVectorT<TimeAD> tau = s.inverseDynamics(at) - rollingResistanceTorque(p, ut);
     const auto compare = [&](const auto& mine, const auto& theirs) {

@@ -23,7 +23,7 @@ TEMPLATE_TEST_CASE("closed-form M_N equals the generic D^T M D", "[projected]", 
   for (int k = 0; k < coopdyn_test::kSamples; ++k) {
     const ParametersT<S> p = rnd.parameters().cast<S>();
     const ConfigurationT<S> q = rnd.configuration().cast<S>();
-    worst = std::max(worst, relativeError(projectedMassMatrix(p, q), reference::projectedMassMatrix(p, q)));
+    worst = std::max(worst, relativeError(projectedMassMatrix(p, q), generic::projectedMassMatrix(p, q)));
   }
   INFO("largest relative error " << worst);
   CHECK(worst < Tolerance<S>::relative);
@@ -38,7 +38,7 @@ TEMPLATE_TEST_CASE("closed-form C_N and C_N q_N_dot equal the generic D^T (M D_d
     const ParametersT<S> p = rnd.parameters().cast<S>();
     const ConfigurationT<S> q = rnd.configuration().cast<S>();
     const WheelVectorT<S> u = rnd.wheelSpeeds().cast<S>();
-    const WheelMatrixT<S> generic = reference::projectedCoriolisMatrix(p, q, u);
+    const WheelMatrixT<S> generic = generic::projectedCoriolisMatrix(p, q, u);
     worstMatrix = std::max(worstMatrix, relativeError(projectedCoriolisMatrix(p, q, u), generic));
     const WheelVectorT<S> genericBias = generic * u;
     worstBias = std::max(worstBias, relativeError(projectedBias(p, q, u), genericBias));
@@ -142,8 +142,8 @@ TEST_CASE("inverse dynamics equals M_N q_N_ddot + C_N q_N_dot + resistance from 
     const WheelVector u = rnd.wheelSpeeds(), a = rnd.wheelAccelerations();
     WheelVector resistance;
     for (int i = 0; i < 4; ++i) resistance(i) = p.N(i) * p.f(i) * (u(i) > 0 ? 1.0 : -1.0);
-    const WheelVector generic = reference::projectedMassMatrix(p, q) * a +
-                                reference::projectedCoriolisMatrix(p, q, u) * u + resistance;
+    const WheelVector generic = generic::projectedMassMatrix(p, q) * a +
+                                generic::projectedCoriolisMatrix(p, q, u) * u + resistance;
     worst = std::max(worst, relativeError(inverseDynamics(p, q, u, a), generic));
   }
   INFO("largest relative error " << worst);

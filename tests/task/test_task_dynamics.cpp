@@ -24,7 +24,7 @@ struct Generic {
 };
 
 // The reference: q_ddot = D q_N_ddot + D_dot q_N_dot, tau = D^T (M q_ddot + C q_dot) + N f sign.
-Generic generic(const Parameters& p, const TrajectoryPoint& pt) {
+Generic genericProducts(const Parameters& p, const TrajectoryPoint& pt) {
   const FormationState& s = pt.state;
   Generic g;
   const KinematicMatrix D = kinematicMatrix(p, s.q);
@@ -46,7 +46,7 @@ TEST_CASE("task torques equal the generic D^T (M q_ddot + C q_dot) plus rolling 
       const Trajectory tr(p, task);
       for (double t = 0.0; t <= 20.0; t += 0.0731) {
         const TrajectoryPoint pt = tr.evaluate(t);
-        const Generic g = generic(p, pt);
+        const Generic g = genericProducts(p, pt);
         CHECK(coopdyn_test::relativeError(pt.tau, g.tau, 1e-3) < 1e-11);
         CHECK(coopdyn_test::relativeError(pt.q_dot, g.q_dot, 1e-3) < 1e-14);
         // torques(t), the integrator's entry point, against the generic product too.
@@ -62,7 +62,7 @@ TEST_CASE("task lambda satisfies all nine equations M q_ddot + C q_dot = Q + J^T
     const Trajectory tr(p, task);
     for (double t = 0.0; t <= 20.0; t += 0.0731) {
       const TrajectoryPoint pt = tr.evaluate(t);
-      const Generic g = generic(p, pt);
+      const Generic g = genericProducts(p, pt);
       const Configuration jl = constraintJacobian(p, pt.state.q).transpose() * pt.lambda;
       CHECK((g.residual - jl).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + g.residual.cwiseAbs().maxCoeff()));
     }
@@ -82,7 +82,7 @@ TEST_CASE("task energy is eq. 3.8 and its rate is the power of the torques minus
       // The power of the driving forces on the generalised velocities,
       // q_dot^T (Q(tau) - Q(0)) with q_dot = D q_N_dot (9), the torques from
       // the generic product.
-      const Generic g = generic(p, pt);
+      const Generic g = genericProducts(p, pt);
       const Configuration drive = generalizedForces(p, pt.state.qN_dot, g.tau) -
                                   generalizedForces(p, pt.state.qN_dot, WheelVector::Zero().eval());
       const double P = g.q_dot.dot(drive);
