@@ -23,11 +23,10 @@
 
 #include "coopdyn/core/format.hpp"
 #include "coopdyn/paper/energy.hpp"
-#include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
-#include "coopdyn/pinned/energy.hpp"
-#include "coopdyn/pinned/forward_dynamics.hpp"
+#include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/pinned/kinematics.hpp"
+#include "coopdyn/pinned/pinned_model.hpp"
 
 namespace coopdyn {
 
@@ -172,6 +171,10 @@ struct ForwardSimulator::Impl {
   // SUNDIALS object created in it.
   Context context;
   Parameters p;
+  // The two plants, built once from p (validated by the constructor): the
+  // right-hand side evaluates one state of one of them per call.
+  PaperModel paper_model = PaperModel::unchecked(p);
+  pinned::PinnedModel pinned_model = pinned::PinnedModel::unchecked(p);
   TorqueFunction torque;
   ControllerFunction controller;  // used instead of torque when set
   int controller_states = 0;
@@ -321,12 +324,12 @@ struct ForwardSimulator::Impl {
     const WheelVector w = state.template segment<kNumWheels>(kW);
     const double width = options.resistance_width;
     if (options.model == PlantModel::kPinned) {
-      dx.template segment<kNumCoordinates>(kQ) = pinned::generalizedVelocity(p, q, w);
-      dx.template segment<kNumWheels>(kW) =
-          pinned::forwardDynamics(p, q, w, tau, width, options.constraint_stabilization);
+      const pinned::PinnedState state = pinned_model.at(q, w);
+      dx.template segment<kNumCoordinates>(kQ) = state.generalizedVelocity();
+      dx.template segment<kNumWheels>(kW) = state.forwardDynamics(tau, width, options.constraint_stabilization);
     } else {
       dx.template segment<kNumCoordinates>(kQ) = generalizedVelocity(p, q, w);
-      dx.template segment<kNumWheels>(kW) = forwardDynamics(p, q, w, tau, width);
+      dx.template segment<kNumWheels>(kW) = paper_model.at(q, w).forwardDynamics(tau, width);
     }
     dx(kTorqueWork) = torquePower(w, tau);
     dx(kResistanceWork) = resistancePower(p, w, width);
@@ -426,15 +429,17 @@ struct ForwardSimulator::Impl {
       throw IntegratorError("TorqueFunction", 0, "non-finite torque", t, os.str());
     }
     if (options.model == PlantModel::kPinned) {
-      const pinned::ForwardSolution f = pinned::forwardDynamicsSolution(
-          p, s.q, s.qN_dot, s.tau, options.resistance_width, options.constraint_stabilization);
+      const pinned::PinnedState state = pinned_model.at(s.q, s.qN_dot);
+      const pinned::ForwardSolution f =
+          state.forwardSolution(s.tau, options.resistance_width, options.constraint_stabilization);
       s.qN_ddot = f.qN_ddot;
       s.internal_force = f.internal_force;
-      s.speed_residual = pinned::speedResidual(p, s.q, s.qN_dot);
-      s.energy = pinned::kineticEnergy(p, s.q, s.qN_dot);
+      s.speed_residual = state.speedResidual();
+      s.energy = state.kineticEnergy();
     } else {
-      s.qN_ddot = forwardDynamics(p, s.q, s.qN_dot, s.tau, options.resistance_width);
-      s.energy = projectedKineticEnergy(p, s.q, s.qN_dot);
+      const PaperState state = paper_model.at(s.q, s.qN_dot);
+      s.qN_ddot = state.forwardDynamics(s.tau, options.resistance_width);
+      s.energy = state.kineticEnergy();
     }
     s.torque_work = x(kTorqueWork);
     s.resistance_work = x(kResistanceWork);
