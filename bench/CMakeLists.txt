@@ -29,25 +29,15 @@ if(COOPDYN_HAVE_PINOCCHIO)
                                                    COOPDYN_BENCH_PINOCCHIO_VERSION="${pinocchio_VERSION}")
 endif()
 
-# Whole-task figures, with the task headers and the CVODE integrator.
-if(TARGET coopdyn::integrator AND EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/task/task.hpp)
+# The controller designer's evaluations (regressor, controllers,
+# linearisation) and the pinned beam: header-only, always built.
+target_sources(coopdyn_bench PRIVATE bench_control.cpp bench_pinned.cpp)
+
+# Whole-task figures need the CVODE integrator, which is optional.
+if(TARGET coopdyn::integrator)
   target_sources(coopdyn_bench PRIVATE bench_task.cpp)
   target_link_libraries(coopdyn_bench PRIVATE coopdyn::integrator)
   target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_TASK)
-endif()
-
-# The controller designer's evaluations: regressor, controllers, linearisation
-# (header-only core).
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/controllers.hpp AND
-   EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/control/linearization.hpp)
-  target_sources(coopdyn_bench PRIVATE bench_control.cpp)
-  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_CONTROL)
-endif()
-
-# The pinned beam beside the paper's model and generic formulations.
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/coopdyn/pinned.hpp)
-  target_sources(coopdyn_bench PRIVATE bench_pinned.cpp)
-  target_compile_definitions(coopdyn_bench PRIVATE COOPDYN_BENCH_HAVE_PINNED)
 endif()
 
 # CI builds the benchmarks and runs each once, briefly, so they cannot rot

@@ -17,17 +17,17 @@
 
 #include "bench_registry.hpp"
 #include "bench_states.hpp"
+#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/core/rolling_resistance.hpp"
+#include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/paper/constraint_forces.hpp"
 #include "coopdyn/paper/energy.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
-#include "coopdyn/core/generalized_dynamics.hpp"
+#include "coopdyn/paper/generic_products.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/paper/paper_model.hpp"
-#include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
-#include "coopdyn/paper/generic_products.hpp"
-#include "coopdyn/core/rolling_resistance.hpp"
 #include "generic_dynamic.hpp"
 #include "generic_fixed.hpp"
 
@@ -167,7 +167,6 @@ void registerCore() {
       [&p](const State& s) -> double { return fix::kineticEnergy(p, s.q, s.qN_dot); });
 }
 
-
 // The model class (paper_model.hpp): model built once, one PaperState per
 // state; and everything a controller reads at one state, through the class
 // and as the sum of the free-function calls.
@@ -176,7 +175,8 @@ void registerModel() {
   const coopdyn::Parameters& p = params();
   const coopdyn::PaperModel& m = model();
   add("M_N/model_class", [&m](const State& s) -> WheelMatrix { return m.at(s.q, s.qN_dot).massMatrix(); });
-  add("C_N/model_class", [&m](const State& s) -> WheelMatrix { return m.at(s.q, s.qN_dot).coriolisMatrix(); });
+  add("C_N/model_class",
+      [&m](const State& s) -> WheelMatrix { return m.at(s.q, s.qN_dot).coriolisMatrix(); });
   add("C_N_qN_dot/model_class", [&m](const State& s) -> WheelVector { return m.at(s.q, s.qN_dot).bias(); });
   add("inverse_dynamics/model_class",
       [&m](const State& s) -> WheelVector { return m.at(s.q, s.qN_dot).inverseDynamics(s.qN_ddot); });
@@ -293,14 +293,10 @@ int main(int argc, char** argv) {
   ok = coopdyn_bench::checkTask() && ok;
   coopdyn_bench::registerTask();
 #endif
-#ifdef COOPDYN_BENCH_HAVE_CONTROL
   ok = coopdyn_bench::checkControl() && ok;
   coopdyn_bench::registerControl();
-#endif
-#ifdef COOPDYN_BENCH_HAVE_PINNED
   ok = coopdyn_bench::checkPinned() && ok;
   coopdyn_bench::registerPinned();
-#endif
   if (!ok) {
     std::fprintf(stderr, "coopdyn_bench: a variant disagrees with the closed form; nothing is timed.\n");
     return 1;

@@ -85,13 +85,9 @@ std::string pinocchioVersion();
 void registerTask();  // bench_task.cpp
 bool checkTask();
 #endif
-#ifdef COOPDYN_BENCH_HAVE_CONTROL
 void registerControl();  // bench_control.cpp
 bool checkControl();
-#endif
-#ifdef COOPDYN_BENCH_HAVE_PINNED
 void registerPinned();  // bench_pinned.cpp
 bool checkPinned();
-#endif
 
 }  // namespace coopdyn_bench
