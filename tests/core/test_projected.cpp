@@ -3,6 +3,8 @@
 // the constraint forces, and cases checkable by hand.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include <Eigen/Eigenvalues>
 
 #include "coopdyn/coopdyn.hpp"
@@ -251,4 +253,12 @@ TEST_CASE("rolling resistance opposes each wheel's rotation; the smooth variant 
   CHECK(smooth(2) == 0.0);
   CHECK(smooth(3) == Approx(Nf * std::tanh(0.1)).epsilon(1e-14));
   CHECK(projectedGeneralizedForces(p, u, WheelVector::Constant(1.0))(1) == Approx(1.0 + Nf).epsilon(1e-15));
+  // The exact sign: -0 and NaN give no resistance, in double (its own
+  // overload) as in the generic template (float).
+  for (const double w : {-0.0, std::numeric_limits<double>::quiet_NaN()}) {
+    CHECK(resistanceDirection(w, 0.0) == 0.0);
+    CHECK(resistanceDirection(static_cast<float>(w), 0.0f) == 0.0f);
+  }
+  CHECK(resistanceDirection(-1e-300, 0.0) == -1.0);
+  CHECK(resistanceDirection(-1e-30f, 0.0f) == -1.0f);
 }

@@ -18,33 +18,31 @@ namespace coopdyn {
 
 /// nu = T q_N_dot (4): [v_1 (m/s), omega_1 (rad/s), v_2, omega_2].
 template <typename Scalar, typename Derived>
-WheelVectorT<Scalar> robotVelocities(const ParametersT<Scalar>& p,
-                                     const Eigen::MatrixBase<Derived>& qN_dot) {
+EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotVelocities(const ParametersT<Scalar>& p,
+                                                         const Eigen::MatrixBase<Derived>& qN_dot) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar rho = p.r / Scalar(2);
   const Scalar kappa = p.r / (Scalar(2) * p.l1);
   WheelVectorT<Scalar> nu;
-  nu << rho * (qN_dot(0) + qN_dot(1)), kappa * (qN_dot(0) - qN_dot(1)),
-      rho * (qN_dot(2) + qN_dot(3)), kappa * (qN_dot(2) - qN_dot(3));
+  nu << rho * (qN_dot(0) + qN_dot(1)), kappa * (qN_dot(0) - qN_dot(1)), rho * (qN_dot(2) + qN_dot(3)),
+      kappa * (qN_dot(2) - qN_dot(3));
   return nu;
 }
 
 /// q_N_dot = T^-1 nu (4, rad/s): the wheel speeds of given robot velocities.
 template <typename Scalar, typename Derived>
-WheelVectorT<Scalar> wheelSpeeds(const ParametersT<Scalar>& p,
-                                 const Eigen::MatrixBase<Derived>& nu) {
+WheelVectorT<Scalar> wheelSpeeds(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   WheelVectorT<Scalar> w;
-  w << (nu(0) + p.l1 * nu(1)) / p.r, (nu(0) - p.l1 * nu(1)) / p.r,
-      (nu(2) + p.l1 * nu(3)) / p.r, (nu(2) - p.l1 * nu(3)) / p.r;
+  w << (nu(0) + p.l1 * nu(1)) / p.r, (nu(0) - p.l1 * nu(1)) / p.r, (nu(2) + p.l1 * nu(3)) / p.r,
+      (nu(2) - p.l1 * nu(3)) / p.r;
   return w;
 }
 
 /// g = T^T f (4, N m): wheel torques equivalent to robot-space forces
 /// f = [F_1 (N), Gamma_1 (N m), F_2, Gamma_2].
 template <typename Scalar, typename Derived>
-WheelVectorT<Scalar> wheelForces(const ParametersT<Scalar>& p,
-                                 const Eigen::MatrixBase<Derived>& f) {
+WheelVectorT<Scalar> wheelForces(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& f) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar rho = p.r / Scalar(2);
   const Scalar kappa = p.r / (Scalar(2) * p.l1);
@@ -57,12 +55,10 @@ WheelVectorT<Scalar> wheelForces(const ParametersT<Scalar>& p,
 /// f = T^-T g (4): robot-space forces [F_1, Gamma_1, F_2, Gamma_2] of wheel
 /// torques g.
 template <typename Scalar, typename Derived>
-WheelVectorT<Scalar> robotForces(const ParametersT<Scalar>& p,
-                                 const Eigen::MatrixBase<Derived>& g) {
+WheelVectorT<Scalar> robotForces(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& g) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   WheelVectorT<Scalar> f;
-  f << (g(0) + g(1)) / p.r, p.l1 * (g(0) - g(1)) / p.r, (g(2) + g(3)) / p.r,
-      p.l1 * (g(2) - g(3)) / p.r;
+  f << (g(0) + g(1)) / p.r, p.l1 * (g(0) - g(1)) / p.r, (g(2) + g(3)) / p.r, p.l1 * (g(2) - g(3)) / p.r;
   return f;
 }
 

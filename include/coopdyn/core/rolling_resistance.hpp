@@ -26,6 +26,16 @@ Scalar resistanceDirection(const Scalar& w, const Scalar& width) {
   return Scalar(static_cast<int>(w > Scalar(0)) - static_cast<int>(w < Scalar(0)));
 }
 
+/// resistanceDirection() for double: the exact sign as two selects between
+/// constants, which compile to a compare and a mask each (no conversion from
+/// an integer).
+inline double resistanceDirection(const double& w, const double& width) {
+  if (width > 0.0) return std::tanh(w / width);
+  const double positive = w > 0.0 ? 1.0 : 0.0;
+  const double negative = w < 0.0 ? 1.0 : 0.0;
+  return positive - negative;
+}
+
 /// Rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m), each
 /// opposing its wheel's rotation (docs/model.md, "Generalised forces").
 /// @param qN_dot wheel speeds (4, rad/s)

@@ -37,8 +37,10 @@ struct FormationTermsT {
   Scalar cosDelta;  ///< cos(beta_1 - beta_2)
 
   /// From theta (dynamic_parameters.hpp) and q (9; reads phi, beta_1, beta_2).
+  /// Always inlined: a call would send every term through memory.
   template <typename Derived>
-  FormationTermsT(const DynamicParametersT<Scalar>& theta, const Eigen::MatrixBase<Derived>& q) {
+  EIGEN_ALWAYS_INLINE FormationTermsT(const DynamicParametersT<Scalar>& theta,
+                                      const Eigen::MatrixBase<Derived>& q) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
     sinCos2(Scalar(q(kPhi) - q(kBeta1)), Scalar(q(kPhi) - q(kBeta2)), sin1, cos1, sin2, cos2);
     mu = theta(kThetaMu);
@@ -67,7 +69,8 @@ using FormationTerms = FormationTermsT<Scalar>;
 /// v_2, omega_2. Linear in theta: halfMass + spin on each v, beam + heading
 /// (wheel spin included) on each omega.
 template <typename Scalar>
-WheelMatrixT<Scalar> robotInertia(const DynamicParametersT<Scalar>& theta, const FormationTermsT<Scalar>& t) {
+EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> robotInertia(const DynamicParametersT<Scalar>& theta,
+                                                      const FormationTermsT<Scalar>& t) {
   const Scalar beam = theta(kThetaBeam);
   const Scalar yaw = beam + theta(kThetaHeading);
   const Scalar cross = t.mu * t.sinDelta / Scalar(2);
@@ -109,7 +112,8 @@ WheelMatrixT<Scalar> robotCoriolis(const FormationTermsT<Scalar>& t, const Eigen
 /// C_nu(q, nu) nu (4): the velocity-product forces in robot velocities,
 /// written out so no matrix is formed.
 template <typename Scalar, typename Derived>
-WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t, const Eigen::MatrixBase<Derived>& nu) {
+EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t,
+                                                   const Eigen::MatrixBase<Derived>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar v1 = nu(0), w1 = nu(1), v2 = nu(2), w2 = nu(3);
   const Scalar half(0.5), quarter(0.25);
@@ -124,6 +128,53 @@ WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t, const Eigen::Ma
   return h;
 }
 
+/// M_N = T^T K T (4x4, symmetric positive definite) for the K of
+/// robotInertia(), with T's entries rho = r/2 and kappa = r/(2 l1). K's
+/// structure (a robot's own speed and yaw rate do not couple, K(0,1) =
+/// K(2,3) = 0, and K(0,3) = -K(1,2)) leaves seven distinct products, where
+/// the general T^T X T (wheelSpaceMatrix()) forms all sixteen entries.
+template <typename Scalar>
+EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const Scalar& rho, const Scalar& kappa,
+                                                         const WheelMatrixT<Scalar>& K) {
+  assert(K(0, 1) == Scalar(0) && K(2, 3) == Scalar(0) && "wheelMassMatrix: K must be robotInertia()'s");
+  const Scalar rr = rho * rho, kk = kappa * kappa;
+  const Scalar d0 = rr * K(0, 0), d1 = kk * K(1, 1), d2 = rr * K(2, 2), d3 = kk * K(3, 3);
+  const Scalar a = rr * K(0, 2), e = kk * K(1, 3), x = Scalar(2) * rho * kappa * K(1, 2);
+  WheelMatrixT<Scalar> M;
+  M(0, 0) = M(1, 1) = d0 + d1;
+  M(0, 1) = M(1, 0) = d0 - d1;
+  M(2, 2) = M(3, 3) = d2 + d3;
+  M(2, 3) = M(3, 2) = d2 - d3;
+  M(0, 2) = M(2, 0) = M(1, 3) = M(3, 1) = a + e;
+  M(0, 3) = M(3, 0) = (a - e) + x;
+  M(1, 2) = M(2, 1) = (a - e) - x;
+  return M;
+}
+
+/// nu^T K(q) nu / 2 (J): the kinetic energy on the constraints (eq. 3.8),
+/// the same sum as with robotInertia(), grouped by its trigonometric factors:
+/// A + cos(beta_1 - beta_2) B + sin(beta_1 - beta_2) C + cos(phi - beta_j) D_j,
+/// with A..D products of the velocities and theta that do not wait for the
+/// sines and cosines (and no 4x4 product).
+template <typename Scalar, typename DerivedV>
+EIGEN_ALWAYS_INLINE Scalar robotKineticEnergy(const DynamicParametersT<Scalar>& theta,
+                                              const FormationTermsT<Scalar>& t,
+                                              const Eigen::MatrixBase<DerivedV>& nu) {
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedV, 4);
+  const Scalar v1 = nu(0), w1 = nu(1), v2 = nu(2), w2 = nu(3);
+  const Scalar half(0.5);
+  const Scalar mT = t.halfMass + theta(kThetaSpin), beam = theta(kThetaBeam),
+               yaw = beam + theta(kThetaHeading);
+  const Scalar hL = theta(kThetaMuL), wSum = w1 + w2;
+  // nu^T K nu = mT (v1^2 + v2^2) + yaw (w1^2 + w2^2) + 2 beam w1 w2
+  //   + 2 halfMass cD v1 v2 + mu sD (w1 v2 - v1 w2) + hL (c2 w2 - c1 w1)(w1 + w2).
+  const Scalar A = (mT * (v1 * v1 + v2 * v2) + yaw * (w1 * w1 + w2 * w2)) + Scalar(2) * beam * w1 * w2;
+  const Scalar trig =
+      (t.cosDelta * (Scalar(2) * t.halfMass * v1 * v2) + t.sinDelta * (t.mu * (w1 * v2 - v1 * w2))) +
+      (t.cos2 * (hL * w2 * wSum) - t.cos1 * (hL * w1 * wSum));
+  return half * (A + trig);
+}
+
 /// x (4) with K x = b for the robot-velocity inertia K of robotInertia()
 /// (symmetric positive definite), by block elimination. In the blocks of
 /// the two robots, K = [[A, B], [B^T, C]], A is diagonal: a robot's own
@@ -133,7 +184,8 @@ WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t, const Eigen::Ma
 /// no square root. It agrees with a Cholesky solve (Eigen::LLT) to rounding
 /// and costs a fraction of it (bench/PERFORMANCE.md, "forward_dynamics").
 template <typename Scalar>
-WheelVectorT<Scalar> solveRobotInertia(const WheelMatrixT<Scalar>& K, const WheelVectorT<Scalar>& b) {
+EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> solveRobotInertia(const WheelMatrixT<Scalar>& K,
+                                                           const WheelVectorT<Scalar>& b) {
   assert(K(0, 1) == Scalar(0) && "solveRobotInertia: K(0,1) must be zero (robotInertia)");
   const Scalar ia0 = Scalar(1) / K(0, 0), ia1 = Scalar(1) / K(1, 1);  // A^-1
   const Scalar B00 = K(0, 2), B01 = K(0, 3), B10 = K(1, 2), B11 = K(1, 3);

@@ -68,7 +68,8 @@ class PaperModelT {
 
   /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
   template <typename DerivedQ, typename DerivedV>
-  PaperStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& qN_dot) const
+  EIGEN_ALWAYS_INLINE PaperStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
+                                             const Eigen::MatrixBase<DerivedV>& qN_dot) const
       noexcept(kNoThrow) {
     return PaperStateT<Scalar>(*this, q, qN_dot);
   }
@@ -109,8 +110,13 @@ class PaperModelT {
   WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     WheelVectorT<Scalar> f;
-    f << (g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_, (g(2) + g(3)) * inverseR_, (g(2) - g(3)) * l1OverR_;
+    f << (g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_, (g(2) + g(3)) * inverseR_,
+        (g(2) - g(3)) * l1OverR_;
     return f;
+  }
+  /// M_N = T^T K T (4x4) for robotInertia()'s K (wheelMassMatrix()).
+  WheelMatrixT<Scalar> massMatrix(const WheelMatrixT<Scalar>& K) const noexcept(kNoThrow) {
+    return coopdyn::wheelMassMatrix(rho_, kappa_, K);
   }
   /// T^T X T (4x4) for a robot-space matrix X (K to M_N, C_nu to C_N), per 2x2 block.
   WheelMatrixT<Scalar> wheelSpaceMatrix(const WheelMatrixT<Scalar>& X) const noexcept(kNoThrow) {
@@ -158,9 +164,12 @@ class PaperStateT {
  public:
   static constexpr bool kNoThrow = PaperModelT<Scalar>::kNoThrow;
 
+  /// Always inlined, so that a caller who reads one quantity (the energy,
+  /// say) pays only for the terms it needs: the rest is dead code once the
+  /// construction is visible, and a call would compute and store it all.
   template <typename DerivedQ, typename DerivedV>
-  PaperStateT(const PaperModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
-              const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+  EIGEN_ALWAYS_INLINE PaperStateT(const PaperModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+                                  const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
       : model_(&model),
         terms_(model.theta(), q),
         phi_(q(kPhi)),
@@ -182,7 +191,7 @@ class PaperStateT {
   const WheelVectorT<Scalar>& robotBias() const noexcept { return h_; }
 
   /// M_N(q) = D^T M D (4x4, symmetric positive definite), eq. 4.3.
-  WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) { return model_->wheelSpaceMatrix(K_); }
+  WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) { return model_->massMatrix(K_); }
 
   /// C_N(q, q_N_dot) = D^T (M D_dot + C D) (4x4), eq. 4.3; M_N_dot - 2 C_N
   /// is skew-symmetric (eq. 4.5).
@@ -197,8 +206,8 @@ class PaperStateT {
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau, const Scalar& width = Scalar(0)) const
-      noexcept(kNoThrow) {
+  WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
+                                         const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedT, 4);
     return tau - model_->resistanceTorque(qN_dot_, width);
   }
@@ -222,8 +231,8 @@ class PaperStateT {
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau, const Scalar& width = Scalar(0)) const
-      noexcept(kNoThrow) {
+  WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
+                                       const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
     const WheelVectorT<Scalar> rhs = model_->robotForces(generalizedForces(tau, width)) - h_;
     // nu_dot is evaluated once, then mapped back.
     const WheelVectorT<Scalar> nu_dot = solveRobotInertia(K_, rhs);
@@ -238,7 +247,8 @@ class PaperStateT {
   /// sin/cos pair, that of phi: beta_j = phi - (phi - beta_j).
   /// @param qN_ddot wheel accelerations (4, rad/s^2)
   template <typename DerivedA>
-  ConstraintVectorT<Scalar> constraintForces(const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+  ConstraintVectorT<Scalar> constraintForces(const Eigen::MatrixBase<DerivedA>& qN_ddot) const
+      noexcept(kNoThrow) {
     const FormationTermsT<Scalar>& t = terms_;
     const DynamicParametersT<Scalar>& theta = model_->theta();
     Scalar sp, cp;
@@ -263,11 +273,16 @@ class PaperStateT {
     const Scalar headingInertia = theta(kThetaHeading) - theta(kThetaSpin) * model_->l1() * model_->l1();
 
     // Rows x_M, y_M, phi, beta_1, beta_2 of M q_ddot + C q_dot (eq. 3.13).
-    const Scalar rx = mass * xdd + t.mu * (s1 * nu_dot(1) + s2 * nu_dot(3)) + t.mu * (c1 * w1 * w1 + c2 * w2 * w2);
-    const Scalar ry = mass * ydd - t.mu * (c1 * nu_dot(1) + c2 * nu_dot(3)) + t.mu * (s1 * w1 * w1 + s2 * w2 * w2);
-    const Scalar rphi = beamInertia * phidd - t.aCos * nu_dot(1) + t.bCos * nu_dot(3) - t.a * w1 * w1 + t.b * w2 * w2;
-    const Scalar rb1 = t.mu * (s1 * xdd - c1 * ydd) - t.aCos * phidd + headingInertia * nu_dot(1) + t.a * phid * phid;
-    const Scalar rb2 = t.mu * (s2 * xdd - c2 * ydd) + t.bCos * phidd + headingInertia * nu_dot(3) - t.b * phid * phid;
+    const Scalar rx =
+        mass * xdd + t.mu * (s1 * nu_dot(1) + s2 * nu_dot(3)) + t.mu * (c1 * w1 * w1 + c2 * w2 * w2);
+    const Scalar ry =
+        mass * ydd - t.mu * (c1 * nu_dot(1) + c2 * nu_dot(3)) + t.mu * (s1 * w1 * w1 + s2 * w2 * w2);
+    const Scalar rphi =
+        beamInertia * phidd - t.aCos * nu_dot(1) + t.bCos * nu_dot(3) - t.a * w1 * w1 + t.b * w2 * w2;
+    const Scalar rb1 =
+        t.mu * (s1 * xdd - c1 * ydd) - t.aCos * phidd + headingInertia * nu_dot(1) + t.a * phid * phid;
+    const Scalar rb2 =
+        t.mu * (s2 * xdd - c2 * ydd) + t.bCos * phidd + headingInertia * nu_dot(3) - t.b * phid * phid;
 
     // Back-substitution through the unit-triangular rows of J^T.
     const Scalar hl1 = half * model_->l1();
@@ -281,7 +296,9 @@ class PaperStateT {
   }
 
   /// E = q_N_dot^T M_N q_N_dot / 2 = nu^T K nu / 2 (J): eq. 3.8 on the constraints.
-  Scalar kineticEnergy() const noexcept(kNoThrow) { return nu_.dot(K_ * nu_) / Scalar(2); }
+  EIGEN_ALWAYS_INLINE Scalar kineticEnergy() const noexcept(kNoThrow) {
+    return coopdyn::robotKineticEnergy(model_->theta(), terms_, nu_);
+  }
 
   /// dE/dt (W) along (q, q_N_dot, q_N_ddot): q_N_dot^T (M_N q_N_ddot + C_N q_N_dot),
   /// the rate of kineticEnergy() because q_N_dot^T (M_N_dot - 2 C_N) q_N_dot = 0 (eq. 4.5).
@@ -315,8 +332,8 @@ class PaperStateT {
     Eigen::Matrix<Scalar, 4, 6> Yr;
     // halfMass: translation of both robots (K00, K22, K02) and the
     // sin(beta_1 - beta_2) Coriolis coupling.
-    Yr.col(kThetaHalfMass) << nd(0) + cD * nd(2) + sD * w2 * nr(2), zero, cD * nd(0) + nd(2) - sD * w1 * nr(0),
-        zero;
+    Yr.col(kThetaHalfMass) << nd(0) + cD * nd(2) + sD * w2 * nr(2), zero,
+        cD * nd(0) + nd(2) - sD * w1 * nr(0), zero;
     // spin: the wheels' reflected inertia in each robot's translation.
     Yr.col(kThetaSpin) << nd(0), zero, nd(2), zero;
     // mu = m1 l2: the frames' offset mass centres.
@@ -347,8 +364,8 @@ class PaperStateT {
   /// The inverse-dynamics regressor Y(q, q_N_dot, q_N_ddot) (4x10):
   /// Y theta = tau of inverseDynamics(qN_ddot, width), eq. 4.4.
   template <typename DerivedA>
-  RegressorT<Scalar> regressor(const Eigen::MatrixBase<DerivedA>& qN_ddot, const Scalar& width = Scalar(0)) const
-      noexcept(kNoThrow) {
+  RegressorT<Scalar> regressor(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                               const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
     return referenceRegressor(qN_dot_, qN_ddot, width);
   }
 

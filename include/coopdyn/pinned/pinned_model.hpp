@@ -73,8 +73,9 @@ class PinnedModelT {
 
   /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
   template <typename DerivedQ, typename DerivedV>
-  PinnedStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
-                          const Eigen::MatrixBase<DerivedV>& qN_dot) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE PinnedStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
+                                              const Eigen::MatrixBase<DerivedV>& qN_dot) const
+      noexcept(kNoThrow) {
     return PinnedStateT<Scalar>(*this, q, qN_dot);
   }
 
@@ -99,9 +100,11 @@ class PinnedStateT {
  public:
   static constexpr bool kNoThrow = PinnedModelT<Scalar>::kNoThrow;
 
+  /// Always inlined, as PaperStateT's is: what a caller does not read is
+  /// then dead code.
   template <typename DerivedQ, typename DerivedV>
-  PinnedStateT(const PinnedModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
-               const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+  EIGEN_ALWAYS_INLINE PinnedStateT(const PinnedModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+                                   const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
       : model_(&model),
         terms_(q),
         phi_(q(kPhi)),
