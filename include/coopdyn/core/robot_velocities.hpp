@@ -23,20 +23,16 @@ EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotVelocities(const ParametersT<Scala
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar rho = p.r / Scalar(2);
   const Scalar kappa = p.r / (Scalar(2) * p.l1);
-  WheelVectorT<Scalar> nu;
-  nu << rho * (qN_dot(0) + qN_dot(1)), kappa * (qN_dot(0) - qN_dot(1)), rho * (qN_dot(2) + qN_dot(3)),
-      kappa * (qN_dot(2) - qN_dot(3));
-  return nu;
+  return WheelVectorT<Scalar>(rho * (qN_dot(0) + qN_dot(1)), kappa * (qN_dot(0) - qN_dot(1)),
+                              rho * (qN_dot(2) + qN_dot(3)), kappa * (qN_dot(2) - qN_dot(3)));
 }
 
 /// q_N_dot = T^-1 nu (4, rad/s): the wheel speeds of given robot velocities.
 template <typename Scalar, typename Derived>
 WheelVectorT<Scalar> wheelSpeeds(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
-  WheelVectorT<Scalar> w;
-  w << (nu(0) + p.l1 * nu(1)) / p.r, (nu(0) - p.l1 * nu(1)) / p.r, (nu(2) + p.l1 * nu(3)) / p.r,
-      (nu(2) - p.l1 * nu(3)) / p.r;
-  return w;
+  return WheelVectorT<Scalar>((nu(0) + p.l1 * nu(1)) / p.r, (nu(0) - p.l1 * nu(1)) / p.r,
+                              (nu(2) + p.l1 * nu(3)) / p.r, (nu(2) - p.l1 * nu(3)) / p.r);
 }
 
 /// g = T^T f (4, N m): wheel torques equivalent to robot-space forces
@@ -46,10 +42,8 @@ WheelVectorT<Scalar> wheelForces(const ParametersT<Scalar>& p, const Eigen::Matr
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar rho = p.r / Scalar(2);
   const Scalar kappa = p.r / (Scalar(2) * p.l1);
-  WheelVectorT<Scalar> g;
-  g << rho * f(0) + kappa * f(1), rho * f(0) - kappa * f(1), rho * f(2) + kappa * f(3),
-      rho * f(2) - kappa * f(3);
-  return g;
+  return WheelVectorT<Scalar>(rho * f(0) + kappa * f(1), rho * f(0) - kappa * f(1), rho * f(2) + kappa * f(3),
+                              rho * f(2) - kappa * f(3));
 }
 
 /// f = T^-T g (4): robot-space forces [F_1, Gamma_1, F_2, Gamma_2] of wheel
@@ -57,9 +51,8 @@ WheelVectorT<Scalar> wheelForces(const ParametersT<Scalar>& p, const Eigen::Matr
 template <typename Scalar, typename Derived>
 WheelVectorT<Scalar> robotForces(const ParametersT<Scalar>& p, const Eigen::MatrixBase<Derived>& g) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
-  WheelVectorT<Scalar> f;
-  f << (g(0) + g(1)) / p.r, p.l1 * (g(0) - g(1)) / p.r, (g(2) + g(3)) / p.r, p.l1 * (g(2) - g(3)) / p.r;
-  return f;
+  return WheelVectorT<Scalar>((g(0) + g(1)) / p.r, p.l1 * (g(0) - g(1)) / p.r, (g(2) + g(3)) / p.r,
+                              p.l1 * (g(2) - g(3)) / p.r);
 }
 
 /// T^T X T (4x4) for a robot-space matrix X, with T's entries rho = r/2 and

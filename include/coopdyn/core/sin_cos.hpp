@@ -75,7 +75,7 @@ constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds t
 // than Horner's: the same terms, but about half the dependent multiply-adds,
 // which is what a single evaluation waits for.
 template <typename T>
-inline void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noexcept {
+EIGEN_ALWAYS_INLINE void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noexcept {
   const T z = r * r;
   const T z2 = z * z;
   // sin r = r + r z (-1/6 + z/120 - z^2/5040); cos r = 1 + cm,
@@ -91,7 +91,7 @@ inline void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noex
 // n P2 + n P3 (below 2e-6 for |n| <= 1e6) is formed beside it, so r waits for
 // two subtractions after n P1, not three.
 template <typename T>
-inline T reducedAngle(const T& x, const T& n) noexcept {
+EIGEN_ALWAYS_INLINE T reducedAngle(const T& x, const T& n) noexcept {
   return (x - n * kP1) - (n * kP2 + n * kP3);
 }
 

@@ -128,23 +128,50 @@ EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>
   return h;
 }
 
-/// M_N = T^T K T (4x4, symmetric positive definite) for the K of
-/// robotInertia(), with T's entries rho = r/2 and kappa = r/(2 l1). K's
-/// structure (a robot's own speed and yaw rate do not couple, K(0,1) =
-/// K(2,3) = 0, and K(0,3) = -K(1,2)) leaves seven distinct products, where
-/// the general T^T X T (wheelSpaceMatrix()) forms all sixteen entries.
+/// The constants of M_N(q) = T^T K(q) T (eq. 4.3) in the trigonometric
+/// terms: K is linear in cos(phi - beta_j), cos(beta_1 - beta_2) and
+/// sin(beta_1 - beta_2) with coefficients from theta, and T's entries are
+/// rho = r/2 and kappa = r/(2 l1), so each entry of M_N is a constant plus a
+/// few constant multiples of those terms. Built once per model.
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const Scalar& rho, const Scalar& kappa,
-                                                         const WheelMatrixT<Scalar>& K) {
-  assert(K(0, 1) == Scalar(0) && K(2, 3) == Scalar(0) && "wheelMassMatrix: K must be robotInertia()'s");
-  const Scalar rr = rho * rho, kk = kappa * kappa;
-  const Scalar d0 = rr * K(0, 0), d1 = kk * K(1, 1), d2 = rr * K(2, 2), d3 = kk * K(3, 3);
-  const Scalar a = rr * K(0, 2), e = kk * K(1, 3), x = Scalar(2) * rho * kappa * K(1, 2);
+struct MassMatrixCoefficientsT {
+  Scalar sum;         ///< rho^2 (halfMass + spin) + kappa^2 (beam + heading)
+  Scalar difference;  ///< rho^2 (halfMass + spin) - kappa^2 (beam + heading)
+  Scalar yawCos;      ///< kappa^2 muL: the yaw inertias' cos(phi - beta_j) part
+  Scalar crossCos;    ///< rho^2 halfMass: the robots' translational coupling, times cos(beta_1 - beta_2)
+  Scalar crossBeam;   ///< kappa^2 beam: the yaw rates' coupling through the beam
+  Scalar crossSin;    ///< rho kappa mu: the speed-yaw coupling, times sin(beta_1 - beta_2)
+
+  MassMatrixCoefficientsT(const DynamicParametersT<Scalar>& theta, const Scalar& rho, const Scalar& kappa) {
+    const Scalar rr = rho * rho, kk = kappa * kappa;
+    const Scalar translation = rr * (theta(kThetaHalfMass) + theta(kThetaSpin));
+    const Scalar yaw = kk * (theta(kThetaBeam) + theta(kThetaHeading));
+    sum = translation + yaw;
+    difference = translation - yaw;
+    yawCos = kk * theta(kThetaMuL);
+    crossCos = rr * theta(kThetaHalfMass);
+    crossBeam = kk * theta(kThetaBeam);
+    crossSin = rho * kappa * theta(kThetaMu);
+  }
+};
+
+/// M_N(q) = T^T K(q) T (4x4, symmetric positive definite), eq. 4.3, from the
+/// model's constants and the terms at q: the entries of T^T K T written out
+/// with K's structure (K(0,1) = K(2,3) = 0, K(0,3) = -K(1,2)), seven distinct
+/// values, each a few operations after the sines and cosines.
+template <typename Scalar>
+EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const MassMatrixCoefficientsT<Scalar>& k,
+                                                         const FormationTermsT<Scalar>& t) {
+  const Scalar c1 = k.yawCos * t.cos1, c2 = k.yawCos * t.cos2;
+  // The coupling blocks: a + e and a - e +/- x, with a = rho^2 K(0,2),
+  // e = kappa^2 K(1,3), x = 2 rho kappa K(1,2).
+  const Scalar a = k.crossCos * t.cosDelta, x = k.crossSin * t.sinDelta;
+  const Scalar e = k.crossBeam + Scalar(0.5) * (c2 - c1);
   WheelMatrixT<Scalar> M;
-  M(0, 0) = M(1, 1) = d0 + d1;
-  M(0, 1) = M(1, 0) = d0 - d1;
-  M(2, 2) = M(3, 3) = d2 + d3;
-  M(2, 3) = M(3, 2) = d2 - d3;
+  M(0, 0) = M(1, 1) = k.sum - c1;
+  M(0, 1) = M(1, 0) = k.difference + c1;
+  M(2, 2) = M(3, 3) = k.sum + c2;
+  M(2, 3) = M(3, 2) = k.difference - c2;
   M(0, 2) = M(2, 0) = M(1, 3) = M(3, 1) = a + e;
   M(0, 3) = M(3, 0) = (a - e) + x;
   M(1, 2) = M(2, 1) = (a - e) - x;
@@ -196,9 +223,7 @@ EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> solveRobotInertia(const WheelMatrixT<Sc
   const Scalar h0 = b(2) - (B00 * u0 + B10 * u1), h1 = b(3) - (B01 * u0 + B11 * u1);
   const Scalar inverseDet = Scalar(1) / (S00 * S11 - S01 * S01);
   const Scalar y0 = (S11 * h0 - S01 * h1) * inverseDet, y1 = (S00 * h1 - S01 * h0) * inverseDet;
-  WheelVectorT<Scalar> x;
-  x << (b(0) - B00 * y0 - B01 * y1) * ia0, (b(1) - B10 * y0 - B11 * y1) * ia1, y0, y1;
-  return x;
+  return WheelVectorT<Scalar>((b(0) - B00 * y0 - B01 * y1) * ia0, (b(1) - B10 * y0 - B11 * y1) * ia1, y0, y1);
 }
 
 }  // namespace coopdyn

@@ -80,44 +80,38 @@ class PaperModelT {
 
   /// nu = T q_N_dot (4): [v_1 (m/s), omega_1 (rad/s), v_2, omega_2] (robot_velocities.hpp).
   template <typename Derived>
-  WheelVectorT<Scalar> robotVelocities(const Eigen::MatrixBase<Derived>& qN_dot) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotVelocities(const Eigen::MatrixBase<Derived>& qN_dot) const
+      noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
-    WheelVectorT<Scalar> nu;
-    nu << rho_ * (qN_dot(0) + qN_dot(1)), kappa_ * (qN_dot(0) - qN_dot(1)), rho_ * (qN_dot(2) + qN_dot(3)),
-        kappa_ * (qN_dot(2) - qN_dot(3));
-    return nu;
+    return WheelVectorT<Scalar>(rho_ * (qN_dot(0) + qN_dot(1)), kappa_ * (qN_dot(0) - qN_dot(1)),
+                                rho_ * (qN_dot(2) + qN_dot(3)), kappa_ * (qN_dot(2) - qN_dot(3)));
   }
   /// q_N_dot = T^-1 nu (4, rad/s).
   template <typename Derived>
-  WheelVectorT<Scalar> wheelSpeeds(const Eigen::MatrixBase<Derived>& nu) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> wheelSpeeds(const Eigen::MatrixBase<Derived>& nu) const
+      noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     const Scalar v1 = nu(0) * inverseR_, w1 = nu(1) * l1OverR_, v2 = nu(2) * inverseR_, w2 = nu(3) * l1OverR_;
-    WheelVectorT<Scalar> w;
-    w << v1 + w1, v1 - w1, v2 + w2, v2 - w2;
-    return w;
+    return WheelVectorT<Scalar>(v1 + w1, v1 - w1, v2 + w2, v2 - w2);
   }
   /// g = T^T f (4, N m): wheel torques of robot-space forces [F_1 (N), Gamma_1 (N m), F_2, Gamma_2].
   template <typename Derived>
-  WheelVectorT<Scalar> wheelForces(const Eigen::MatrixBase<Derived>& f) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> wheelForces(const Eigen::MatrixBase<Derived>& f) const
+      noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     const Scalar F1 = rho_ * f(0), G1 = kappa_ * f(1), F2 = rho_ * f(2), G2 = kappa_ * f(3);
-    WheelVectorT<Scalar> g;
-    g << F1 + G1, F1 - G1, F2 + G2, F2 - G2;
-    return g;
+    return WheelVectorT<Scalar>(F1 + G1, F1 - G1, F2 + G2, F2 - G2);
   }
   /// f = T^-T g (4): robot-space forces of wheel torques g.
   template <typename Derived>
-  WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const
+      noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
-    WheelVectorT<Scalar> f;
-    f << (g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_, (g(2) + g(3)) * inverseR_,
-        (g(2) - g(3)) * l1OverR_;
-    return f;
+    return WheelVectorT<Scalar>((g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_,
+                                (g(2) + g(3)) * inverseR_, (g(2) - g(3)) * l1OverR_);
   }
-  /// M_N = T^T K T (4x4) for robotInertia()'s K (wheelMassMatrix()).
-  WheelMatrixT<Scalar> massMatrix(const WheelMatrixT<Scalar>& K) const noexcept(kNoThrow) {
-    return coopdyn::wheelMassMatrix(rho_, kappa_, K);
-  }
+  /// The constants of M_N in the trigonometric terms (wheelMassMatrix()).
+  const MassMatrixCoefficientsT<Scalar>& massMatrixCoefficients() const noexcept { return massCoefficients_; }
   /// T^T X T (4x4) for a robot-space matrix X (K to M_N, C_nu to C_N), per 2x2 block.
   WheelMatrixT<Scalar> wheelSpaceMatrix(const WheelMatrixT<Scalar>& X) const noexcept(kNoThrow) {
     return coopdyn::wheelSpaceMatrix(rho_, kappa_, X);
@@ -125,8 +119,8 @@ class PaperModelT {
   /// The rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m),
   /// or with tanh(alpha_ij_dot / width) for width > 0 (rolling_resistance.hpp).
   template <typename Derived>
-  WheelVectorT<Scalar> resistanceTorque(const Eigen::MatrixBase<Derived>& qN_dot, const Scalar& width) const
-      noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> resistanceTorque(const Eigen::MatrixBase<Derived>& qN_dot,
+                                                            const Scalar& width) const noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     WheelVectorT<Scalar> R;
     for (int i = 0; i < kNumWheels; ++i) {
@@ -147,7 +141,8 @@ class PaperModelT {
         rho_(p.r / Scalar(2)),
         kappa_(p.r / (Scalar(2) * p.l1)),
         inverseR_(Scalar(1) / p.r),
-        l1OverR_(p.l1 / p.r) {}
+        l1OverR_(p.l1 / p.r),
+        massCoefficients_(theta_, rho_, kappa_) {}
 
   ParametersT<Scalar> p_;
   DynamicParametersT<Scalar> theta_;
@@ -155,6 +150,7 @@ class PaperModelT {
   Scalar kappa_;     // r/(2 l1)
   Scalar inverseR_;  // 1/r
   Scalar l1OverR_;   // l1/r
+  MassMatrixCoefficientsT<Scalar> massCoefficients_;
 };
 
 /// One evaluation of the paper's model at (q, q_N_dot): the shared terms are
@@ -191,7 +187,9 @@ class PaperStateT {
   const WheelVectorT<Scalar>& robotBias() const noexcept { return h_; }
 
   /// M_N(q) = D^T M D (4x4, symmetric positive definite), eq. 4.3.
-  WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) { return model_->massMatrix(K_); }
+  EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) {
+    return coopdyn::wheelMassMatrix(model_->massMatrixCoefficients(), terms_);
+  }
 
   /// C_N(q, q_N_dot) = D^T (M D_dot + C D) (4x4), eq. 4.3; M_N_dot - 2 C_N
   /// is skew-symmetric (eq. 4.5).
@@ -200,14 +198,15 @@ class PaperStateT {
   }
 
   /// The bias C_N(q, q_N_dot) q_N_dot (4, N m), eq. 4.4.
-  WheelVectorT<Scalar> bias() const noexcept(kNoThrow) { return model_->wheelForces(h_); }
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> bias() const noexcept(kNoThrow) { return model_->wheelForces(h_); }
 
   /// Q_N = tau - N f sign(q_N_dot) (4, N m), eq. 4.3.
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
-                                         const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
+                                                             const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedT, 4);
     return tau - model_->resistanceTorque(qN_dot_, width);
   }
@@ -217,8 +216,9 @@ class PaperStateT {
   /// @param qN_ddot wheel accelerations (4, rad/s^2)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedA>
-  WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
-                                       const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                                           const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
     const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
     const WheelVectorT<Scalar> f = K_ * nu_dot + h_;
     return model_->wheelForces(f) + model_->resistanceTorque(qN_dot_, width);
@@ -231,8 +231,9 @@ class PaperStateT {
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
-                                       const Scalar& width = Scalar(0)) const noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
+                                                           const Scalar& width = Scalar(0)) const
+      noexcept(kNoThrow) {
     const WheelVectorT<Scalar> rhs = model_->robotForces(generalizedForces(tau, width)) - h_;
     // nu_dot is evaluated once, then mapped back.
     const WheelVectorT<Scalar> nu_dot = solveRobotInertia(K_, rhs);
@@ -243,23 +244,24 @@ class PaperStateT {
   /// motion q_dot = D q_N_dot, q_ddot = D q_N_ddot + D_dot q_N_dot (eq. 4.1):
   /// the five rows x_M, y_M, phi, beta_1, beta_2 of eq. 3.13 (where Q is
   /// zero) written out and back-substituted through the unit-triangular J^T
-  /// (constraint_forces.hpp says what each lambda_k is). Takes one more
-  /// sin/cos pair, that of phi: beta_j = phi - (phi - beta_j).
+  /// (constraint_forces.hpp says what each lambda_k is). The rows are
+  /// formed in the beam's frame, where robot j's heading is -(phi - beta_j)
+  /// and needs no new sine or cosine; only lambda_1, lambda_2 (the world
+  /// frame's x and y) take the sin/cos pair of phi, at the end.
   /// @param qN_ddot wheel accelerations (4, rad/s^2)
   template <typename DerivedA>
-  ConstraintVectorT<Scalar> constraintForces(const Eigen::MatrixBase<DerivedA>& qN_ddot) const
-      noexcept(kNoThrow) {
+  EIGEN_ALWAYS_INLINE ConstraintVectorT<Scalar> constraintForces(
+      const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
     const FormationTermsT<Scalar>& t = terms_;
     const DynamicParametersT<Scalar>& theta = model_->theta();
-    Scalar sp, cp;
-    sinCos(phi_, sp, cp);
-    const Scalar s1 = sp * t.cos1 - cp * t.sin1, c1 = cp * t.cos1 + sp * t.sin1;  // of beta_1
-    const Scalar s2 = sp * t.cos2 - cp * t.sin2, c2 = cp * t.cos2 + sp * t.sin2;  // of beta_2
+    // cos and sin of beta_j - phi: the headings in the beam's frame.
+    const Scalar c1 = t.cos1, s1 = -t.sin1, c2 = t.cos2, s2 = -t.sin2;
     const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
     const Scalar v1 = nu_(0), w1 = nu_(1), v2 = nu_(2), w2 = nu_(3);
     const Scalar half(0.5), four(4);
 
-    // The rows x_M, y_M, phi of q_ddot (eq. 4.1) and phi_dot; beta_j_ddot = omega_j_dot.
+    // The rows x_M, y_M (in the beam's frame), phi of q_ddot (eq. 4.1) and
+    // phi_dot; beta_j_ddot = omega_j_dot.
     const Scalar xdd = half * (nu_dot(0) * c1 - v1 * w1 * s1 + nu_dot(2) * c2 - v2 * w2 * s2);
     const Scalar ydd = half * (nu_dot(0) * s1 + v1 * w1 * c1 + nu_dot(2) * s2 + v2 * w2 * c2);
     const Scalar phid = half * (w1 + w2);
@@ -272,7 +274,9 @@ class PaperStateT {
     const Scalar beamInertia = four * theta(kThetaBeam);
     const Scalar headingInertia = theta(kThetaHeading) - theta(kThetaSpin) * model_->l1() * model_->l1();
 
-    // Rows x_M, y_M, phi, beta_1, beta_2 of M q_ddot + C q_dot (eq. 3.13).
+    // Rows x_M, y_M (beam frame), phi, beta_1, beta_2 of M q_ddot + C q_dot
+    // (eq. 3.13); the beta_j rows read x_M, y_M through a cross product, and
+    // lambda_3, lambda_4 through a dot product, which no rotation changes.
     const Scalar rx =
         mass * xdd + t.mu * (s1 * nu_dot(1) + s2 * nu_dot(3)) + t.mu * (c1 * w1 * w1 + c2 * w2 * w2);
     const Scalar ry =
@@ -287,8 +291,10 @@ class PaperStateT {
     // Back-substitution through the unit-triangular rows of J^T.
     const Scalar hl1 = half * model_->l1();
     ConstraintVectorT<Scalar> lambda;
-    lambda(0) = rx;
-    lambda(1) = ry;
+    Scalar sp, cp;
+    sinCos(phi_, sp, cp);
+    lambda(0) = cp * rx - sp * ry;
+    lambda(1) = sp * rx + cp * ry;
     lambda(2) = rphi;
     lambda(3) = rb1 - hl1 * (c1 * rx + s1 * ry) + half * rphi;
     lambda(4) = rb2 - hl1 * (c2 * rx + s2 * ry) + half * rphi;

@@ -43,9 +43,7 @@ namespace pinned {
 /// motion of the pinned beam; g = (cos gamma_1, 0, -cos gamma_2, 0).
 template <typename Scalar>
 EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> feasibilityGradient(const BeamFrameTermsT<Scalar>& t) {
-  WheelVectorT<Scalar> g;
-  g << t.c1, Scalar(0), -t.c2, Scalar(0);
-  return g;
+  return WheelVectorT<Scalar>(t.c1, Scalar(0), -t.c2, Scalar(0));
 }
 
 /// phi_dot (rad/s) from robot velocities nu: (v_1 s_1 - v_2 s_2) / l.
