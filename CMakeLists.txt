@@ -25,12 +25,18 @@ if(COOPDYN_TOP_LEVEL)
   endif()
   if(COOPDYN_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-    # -O1 -g1 after the build type's flags (the last -O and -g win): the level
-    # AddressSanitizer recommends, and it compiles the autodiff-heavy tests in
-    # less than half the time of -O2 -g (test_linearization.cpp: 121 s against
-    # 294 s on the CI machine). The sanitizers look for memory errors and
-    # undefined behaviour, which the optimisation level does not hide.
-    add_compile_options(-O1 -g1)
+    # -Og -g1 after the build type's flags (the last -O and -g win), and for
+    # GCC -fno-tree-pta: with the sanitizers' instrumentation GCC's points-to
+    # analysis takes half the compile time of the autodiff-heavy tests
+    # (test_paper_model.cpp: 170 s at -O1, 90 s at -O1 -fno-tree-pta, 42 s at
+    # -Og -fno-tree-pta, measured with -ftime-report), and the whole
+    # sanitizer build takes about half as long, while the tests run as fast
+    # as at -O1 (48 s). The sanitizers look for memory errors and undefined
+    # behaviour, which the optimisation level does not hide.
+    add_compile_options(-Og -g1)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fno-tree-pta)
+    endif()
     # And fewer random samples per property (tests/support/random_model.hpp):
     # the Release phase runs every property at full size.
     add_compile_definitions(COOPDYN_TEST_SAMPLES=100)
