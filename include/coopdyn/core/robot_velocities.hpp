@@ -11,6 +11,7 @@
 /// "Closed forms"). Wheel-space forces g and robot-space forces f relate by
 /// g = T^T f.
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/types.hpp"
 
@@ -18,8 +19,8 @@ namespace coopdyn {
 
 /// nu = T q_N_dot (4): [v_1 (m/s), omega_1 (rad/s), v_2, omega_2].
 template <typename Scalar, typename Derived>
-EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotVelocities(const ParametersT<Scalar>& p,
-                                                         const Eigen::MatrixBase<Derived>& qN_dot) {
+COOPDYN_INLINE WheelVectorT<Scalar> robotVelocities(const ParametersT<Scalar>& p,
+                                                    const Eigen::MatrixBase<Derived>& qN_dot) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar rho = p.r / Scalar(2);
   const Scalar kappa = p.r / (Scalar(2) * p.l1);

@@ -18,6 +18,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "coopdyn/core/inline.hpp"
+
 namespace coopdyn {
 
 namespace detail {
@@ -75,7 +77,7 @@ constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds t
 // than Horner's: the same terms, but about half the dependent multiply-adds,
 // which is what a single evaluation waits for.
 template <typename T>
-EIGEN_ALWAYS_INLINE void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noexcept {
+COOPDYN_INLINE void sinCosReduced(const T& r, const T& sn, const T& cn, T& s, T& c) noexcept {
   const T z = r * r;
   const T z2 = z * z;
   // sin r = r + r z (-1/6 + z/120 - z^2/5040); cos r = 1 + cm,
@@ -91,7 +93,7 @@ EIGEN_ALWAYS_INLINE void sinCosReduced(const T& r, const T& sn, const T& cn, T& 
 // n P2 + n P3 (below 2e-6 for |n| <= 1e6) is formed beside it, so r waits for
 // two subtractions after n P1, not three.
 template <typename T>
-EIGEN_ALWAYS_INLINE T reducedAngle(const T& x, const T& n) noexcept {
+COOPDYN_INLINE T reducedAngle(const T& x, const T& n) noexcept {
   return (x - n * kP1) - (n * kP2 + n * kP3);
 }
 
@@ -116,7 +118,7 @@ EIGEN_DONT_INLINE inline void sinCosLibrary(double x, double& s, double& c) noex
 /// s = sin(x), c = cos(x) for double, by the table of this header.
 /// Allocation-free, no branch on the angle's value below |x| = 4.9e4 rad.
 /// Always inlined: as a call, its results would go through memory.
-EIGEN_ALWAYS_INLINE void sinCos(const double& x, double& s, double& c) noexcept {
+COOPDYN_INLINE void sinCos(const double& x, double& s, double& c) noexcept {
   using namespace detail;
   if (EIGEN_PREDICT_FALSE(!(std::abs(x) <= kLimit))) {
     sinCosLibrary(x, s, c);
@@ -147,8 +149,8 @@ EIGEN_DONT_INLINE inline void sinCos2Separately(double x0, double x1, double& s0
 }
 
 /// sinCos2() for double, always inlined as sinCos() is.
-EIGEN_ALWAYS_INLINE void sinCos2(const double& x0, const double& x1, double& s0, double& c0, double& s1,
-                                 double& c1) noexcept {
+COOPDYN_INLINE void sinCos2(const double& x0, const double& x1, double& s0, double& c0, double& s1,
+                            double& c1) noexcept {
   using namespace detail;
   if (EIGEN_PREDICT_FALSE(!(std::abs(x0) <= kLimit && std::abs(x1) <= kLimit))) {
     sinCos2Separately(x0, x1, s0, c0, s1, c1);

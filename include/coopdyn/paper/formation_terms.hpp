@@ -10,6 +10,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/core/types.hpp"
@@ -39,8 +40,8 @@ struct FormationTermsT {
   /// From theta (dynamic_parameters.hpp) and q (9; reads phi, beta_1, beta_2).
   /// Always inlined: a call would send every term through memory.
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE FormationTermsT(const DynamicParametersT<Scalar>& theta,
-                                      const Eigen::MatrixBase<Derived>& q) {
+  COOPDYN_INLINE FormationTermsT(const DynamicParametersT<Scalar>& theta,
+                                 const Eigen::MatrixBase<Derived>& q) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
     sinCos2(Scalar(q(kPhi) - q(kBeta1)), Scalar(q(kPhi) - q(kBeta2)), sin1, cos1, sin2, cos2);
     mu = theta(kThetaMu);
@@ -69,8 +70,8 @@ using FormationTerms = FormationTermsT<Scalar>;
 /// v_2, omega_2. Linear in theta: halfMass + spin on each v, beam + heading
 /// (wheel spin included) on each omega.
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> robotInertia(const DynamicParametersT<Scalar>& theta,
-                                                      const FormationTermsT<Scalar>& t) {
+COOPDYN_INLINE WheelMatrixT<Scalar> robotInertia(const DynamicParametersT<Scalar>& theta,
+                                                 const FormationTermsT<Scalar>& t) {
   const Scalar beam = theta(kThetaBeam);
   const Scalar yaw = beam + theta(kThetaHeading);
   const Scalar cross = t.mu * t.sinDelta / Scalar(2);
@@ -112,8 +113,8 @@ WheelMatrixT<Scalar> robotCoriolis(const FormationTermsT<Scalar>& t, const Eigen
 /// C_nu(q, nu) nu (4): the velocity-product forces in robot velocities,
 /// written out so no matrix is formed.
 template <typename Scalar, typename Derived>
-EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t,
-                                                   const Eigen::MatrixBase<Derived>& nu) {
+COOPDYN_INLINE WheelVectorT<Scalar> robotBias(const FormationTermsT<Scalar>& t,
+                                              const Eigen::MatrixBase<Derived>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar v1 = nu(0), w1 = nu(1), v2 = nu(2), w2 = nu(3);
   const Scalar half(0.5), quarter(0.25);
@@ -160,8 +161,8 @@ struct MassMatrixCoefficientsT {
 /// with K's structure (K(0,1) = K(2,3) = 0, K(0,3) = -K(1,2)), seven distinct
 /// values, each a few operations after the sines and cosines.
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const MassMatrixCoefficientsT<Scalar>& k,
-                                                         const FormationTermsT<Scalar>& t) {
+COOPDYN_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const MassMatrixCoefficientsT<Scalar>& k,
+                                                    const FormationTermsT<Scalar>& t) {
   const Scalar c1 = k.yawCos * t.cos1, c2 = k.yawCos * t.cos2;
   // The coupling blocks: a + e and a - e +/- x, with a = rho^2 K(0,2),
   // e = kappa^2 K(1,3), x = 2 rho kappa K(1,2).
@@ -184,9 +185,9 @@ EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> wheelMassMatrix(const MassMatrixCoeffic
 /// with A..D products of the velocities and theta that do not wait for the
 /// sines and cosines (and no 4x4 product).
 template <typename Scalar, typename DerivedV>
-EIGEN_ALWAYS_INLINE Scalar robotKineticEnergy(const DynamicParametersT<Scalar>& theta,
-                                              const FormationTermsT<Scalar>& t,
-                                              const Eigen::MatrixBase<DerivedV>& nu) {
+COOPDYN_INLINE Scalar robotKineticEnergy(const DynamicParametersT<Scalar>& theta,
+                                         const FormationTermsT<Scalar>& t,
+                                         const Eigen::MatrixBase<DerivedV>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedV, 4);
   const Scalar v1 = nu(0), w1 = nu(1), v2 = nu(2), w2 = nu(3);
   const Scalar half(0.5);
@@ -211,8 +212,8 @@ EIGEN_ALWAYS_INLINE Scalar robotKineticEnergy(const DynamicParametersT<Scalar>& 
 /// no square root. It agrees with a Cholesky solve (Eigen::LLT) to rounding
 /// and costs a fraction of it (bench/PERFORMANCE.md, "forward_dynamics").
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> solveRobotInertia(const WheelMatrixT<Scalar>& K,
-                                                           const WheelVectorT<Scalar>& b) {
+COOPDYN_INLINE WheelVectorT<Scalar> solveRobotInertia(const WheelMatrixT<Scalar>& K,
+                                                      const WheelVectorT<Scalar>& b) {
   assert(K(0, 1) == Scalar(0) && "solveRobotInertia: K(0,1) must be zero (robotInertia)");
   const Scalar ia0 = Scalar(1) / K(0, 0), ia1 = Scalar(1) / K(1, 1);  // A^-1
   const Scalar B00 = K(0, 2), B01 = K(0, 3), B10 = K(1, 2), B11 = K(1, 3);

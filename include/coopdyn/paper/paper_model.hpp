@@ -29,6 +29,7 @@
 
 #include <type_traits>
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
@@ -68,9 +69,8 @@ class PaperModelT {
 
   /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
   template <typename DerivedQ, typename DerivedV>
-  EIGEN_ALWAYS_INLINE PaperStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
-                                             const Eigen::MatrixBase<DerivedV>& qN_dot) const
-      noexcept(kNoThrow) {
+  COOPDYN_INLINE PaperStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
+                                        const Eigen::MatrixBase<DerivedV>& qN_dot) const noexcept(kNoThrow) {
     return PaperStateT<Scalar>(*this, q, qN_dot);
   }
 
@@ -80,7 +80,7 @@ class PaperModelT {
 
   /// nu = T q_N_dot (4): [v_1 (m/s), omega_1 (rad/s), v_2, omega_2] (robot_velocities.hpp).
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotVelocities(const Eigen::MatrixBase<Derived>& qN_dot) const
+  COOPDYN_INLINE WheelVectorT<Scalar> robotVelocities(const Eigen::MatrixBase<Derived>& qN_dot) const
       noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     return WheelVectorT<Scalar>(rho_ * (qN_dot(0) + qN_dot(1)), kappa_ * (qN_dot(0) - qN_dot(1)),
@@ -88,7 +88,7 @@ class PaperModelT {
   }
   /// q_N_dot = T^-1 nu (4, rad/s).
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> wheelSpeeds(const Eigen::MatrixBase<Derived>& nu) const
+  COOPDYN_INLINE WheelVectorT<Scalar> wheelSpeeds(const Eigen::MatrixBase<Derived>& nu) const
       noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     const Scalar v1 = nu(0) * inverseR_, w1 = nu(1) * l1OverR_, v2 = nu(2) * inverseR_, w2 = nu(3) * l1OverR_;
@@ -96,7 +96,7 @@ class PaperModelT {
   }
   /// g = T^T f (4, N m): wheel torques of robot-space forces [F_1 (N), Gamma_1 (N m), F_2, Gamma_2].
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> wheelForces(const Eigen::MatrixBase<Derived>& f) const
+  COOPDYN_INLINE WheelVectorT<Scalar> wheelForces(const Eigen::MatrixBase<Derived>& f) const
       noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     const Scalar F1 = rho_ * f(0), G1 = kappa_ * f(1), F2 = rho_ * f(2), G2 = kappa_ * f(3);
@@ -104,7 +104,7 @@ class PaperModelT {
   }
   /// f = T^-T g (4): robot-space forces of wheel torques g.
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const
+  COOPDYN_INLINE WheelVectorT<Scalar> robotForces(const Eigen::MatrixBase<Derived>& g) const
       noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     return WheelVectorT<Scalar>((g(0) + g(1)) * inverseR_, (g(0) - g(1)) * l1OverR_,
@@ -119,8 +119,8 @@ class PaperModelT {
   /// The rolling-resistance torques N_ij f_ij sign(alpha_ij_dot) (4, N m),
   /// or with tanh(alpha_ij_dot / width) for width > 0 (rolling_resistance.hpp).
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> resistanceTorque(const Eigen::MatrixBase<Derived>& qN_dot,
-                                                            const Scalar& width) const noexcept(kNoThrow) {
+  COOPDYN_INLINE WheelVectorT<Scalar> resistanceTorque(const Eigen::MatrixBase<Derived>& qN_dot,
+                                                       const Scalar& width) const noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
     WheelVectorT<Scalar> R;
     for (int i = 0; i < kNumWheels; ++i) {
@@ -164,8 +164,8 @@ class PaperStateT {
   /// say) pays only for the terms it needs: the rest is dead code once the
   /// construction is visible, and a call would compute and store it all.
   template <typename DerivedQ, typename DerivedV>
-  EIGEN_ALWAYS_INLINE PaperStateT(const PaperModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
-                                  const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+  COOPDYN_INLINE PaperStateT(const PaperModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+                             const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
       : model_(&model),
         terms_(model.theta(), q),
         phi_(q(kPhi)),
@@ -187,7 +187,7 @@ class PaperStateT {
   const WheelVectorT<Scalar>& robotBias() const noexcept { return h_; }
 
   /// M_N(q) = D^T M D (4x4, symmetric positive definite), eq. 4.3.
-  EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) {
+  COOPDYN_INLINE WheelMatrixT<Scalar> massMatrix() const noexcept(kNoThrow) {
     return coopdyn::wheelMassMatrix(model_->massMatrixCoefficients(), terms_);
   }
 
@@ -198,14 +198,14 @@ class PaperStateT {
   }
 
   /// The bias C_N(q, q_N_dot) q_N_dot (4, N m), eq. 4.4.
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> bias() const noexcept(kNoThrow) { return model_->wheelForces(h_); }
+  COOPDYN_INLINE WheelVectorT<Scalar> bias() const noexcept(kNoThrow) { return model_->wheelForces(h_); }
 
   /// Q_N = tau - N f sign(q_N_dot) (4, N m), eq. 4.3.
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
-                                                             const Scalar& width = Scalar(0)) const
+  COOPDYN_INLINE WheelVectorT<Scalar> generalizedForces(const Eigen::MatrixBase<DerivedT>& tau,
+                                                        const Scalar& width = Scalar(0)) const
       noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedT, 4);
     return tau - model_->resistanceTorque(qN_dot_, width);
@@ -216,8 +216,8 @@ class PaperStateT {
   /// @param qN_ddot wheel accelerations (4, rad/s^2)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedA>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
-                                                           const Scalar& width = Scalar(0)) const
+  COOPDYN_INLINE WheelVectorT<Scalar> inverseDynamics(const Eigen::MatrixBase<DerivedA>& qN_ddot,
+                                                      const Scalar& width = Scalar(0)) const
       noexcept(kNoThrow) {
     const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
     const WheelVectorT<Scalar> f = K_ * nu_dot + h_;
@@ -231,8 +231,8 @@ class PaperStateT {
   /// @param tau wheel driving torques M_ij (4, N m)
   /// @param width rolling-resistance regularisation (rad/s), 0 = exact sign
   template <typename DerivedT>
-  EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
-                                                           const Scalar& width = Scalar(0)) const
+  COOPDYN_INLINE WheelVectorT<Scalar> forwardDynamics(const Eigen::MatrixBase<DerivedT>& tau,
+                                                      const Scalar& width = Scalar(0)) const
       noexcept(kNoThrow) {
     const WheelVectorT<Scalar> rhs = model_->robotForces(generalizedForces(tau, width)) - h_;
     // nu_dot is evaluated once, then mapped back.
@@ -250,8 +250,8 @@ class PaperStateT {
   /// frame's x and y) take the sin/cos pair of phi, at the end.
   /// @param qN_ddot wheel accelerations (4, rad/s^2)
   template <typename DerivedA>
-  EIGEN_ALWAYS_INLINE ConstraintVectorT<Scalar> constraintForces(
-      const Eigen::MatrixBase<DerivedA>& qN_ddot) const noexcept(kNoThrow) {
+  COOPDYN_INLINE ConstraintVectorT<Scalar> constraintForces(const Eigen::MatrixBase<DerivedA>& qN_ddot) const
+      noexcept(kNoThrow) {
     const FormationTermsT<Scalar>& t = terms_;
     const DynamicParametersT<Scalar>& theta = model_->theta();
     // cos and sin of beta_j - phi: the headings in the beam's frame.
@@ -302,7 +302,7 @@ class PaperStateT {
   }
 
   /// E = q_N_dot^T M_N q_N_dot / 2 = nu^T K nu / 2 (J): eq. 3.8 on the constraints.
-  EIGEN_ALWAYS_INLINE Scalar kineticEnergy() const noexcept(kNoThrow) {
+  COOPDYN_INLINE Scalar kineticEnergy() const noexcept(kNoThrow) {
     return coopdyn::robotKineticEnergy(model_->theta(), terms_, nu_);
   }
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/sin_cos.hpp"
 #include "coopdyn/core/types.hpp"
@@ -38,7 +39,7 @@ struct BeamFrameTermsT {
   Scalar sinDelta;  ///< sin(beta_1 - beta_2) = e(beta_1) . n(beta_2)
 
   template <typename Derived>
-  EIGEN_ALWAYS_INLINE explicit BeamFrameTermsT(const Eigen::MatrixBase<Derived>& q) noexcept(kNoThrow) {
+  COOPDYN_INLINE explicit BeamFrameTermsT(const Eigen::MatrixBase<Derived>& q) noexcept(kNoThrow) {
     EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 9);
     sinCos2(Scalar(q(kBeta1) - q(kPhi)), Scalar(q(kBeta2) - q(kPhi)), s1, c1, s2, c2);
     cosDelta = c1 * c2 + s1 * s2;

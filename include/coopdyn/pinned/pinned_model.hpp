@@ -32,6 +32,7 @@
 
 #include <type_traits>
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
@@ -73,9 +74,8 @@ class PinnedModelT {
 
   /// The evaluation at q (9; reads phi, beta_1, beta_2) and q_N_dot (4, rad/s).
   template <typename DerivedQ, typename DerivedV>
-  EIGEN_ALWAYS_INLINE PinnedStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
-                                              const Eigen::MatrixBase<DerivedV>& qN_dot) const
-      noexcept(kNoThrow) {
+  COOPDYN_INLINE PinnedStateT<Scalar> at(const Eigen::MatrixBase<DerivedQ>& q,
+                                         const Eigen::MatrixBase<DerivedV>& qN_dot) const noexcept(kNoThrow) {
     return PinnedStateT<Scalar>(*this, q, qN_dot);
   }
 
@@ -103,8 +103,8 @@ class PinnedStateT {
   /// Always inlined, as PaperStateT's is: what a caller does not read is
   /// then dead code.
   template <typename DerivedQ, typename DerivedV>
-  EIGEN_ALWAYS_INLINE PinnedStateT(const PinnedModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
-                                   const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
+  COOPDYN_INLINE PinnedStateT(const PinnedModelT<Scalar>& model, const Eigen::MatrixBase<DerivedQ>& q,
+                              const Eigen::MatrixBase<DerivedV>& qN_dot) noexcept(kNoThrow)
       : model_(&model),
         terms_(q),
         phi_(q(kPhi)),

@@ -31,6 +31,7 @@
 
 #include <type_traits>
 
+#include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/types.hpp"
@@ -42,14 +43,14 @@ namespace pinned {
 /// The feasibility gradient g (4) in robot velocities: g . nu = 0 on every
 /// motion of the pinned beam; g = (cos gamma_1, 0, -cos gamma_2, 0).
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> feasibilityGradient(const BeamFrameTermsT<Scalar>& t) {
+COOPDYN_INLINE WheelVectorT<Scalar> feasibilityGradient(const BeamFrameTermsT<Scalar>& t) {
   return WheelVectorT<Scalar>(t.c1, Scalar(0), -t.c2, Scalar(0));
 }
 
 /// phi_dot (rad/s) from robot velocities nu: (v_1 s_1 - v_2 s_2) / l.
 template <typename Scalar, typename Derived>
-EIGEN_ALWAYS_INLINE Scalar beamRate(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
-                                    const Eigen::MatrixBase<Derived>& nu) {
+COOPDYN_INLINE Scalar beamRate(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
+                               const Eigen::MatrixBase<Derived>& nu) {
   return (nu(0) * t.s1 - nu(2) * t.s2) / p.l;
 }
 
@@ -57,8 +58,8 @@ EIGEN_ALWAYS_INLINE Scalar beamRate(const ParametersT<Scalar>& p, const BeamFram
 /// condition g . nu_dot = b, from d/dt (g . nu) = 0:
 /// b = v_1 s_1 (omega_1 - phi_dot) - v_2 s_2 (omega_2 - phi_dot).
 template <typename Scalar, typename Derived>
-EIGEN_ALWAYS_INLINE Scalar feasibilityBias(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
-                                           const Eigen::MatrixBase<Derived>& nu) {
+COOPDYN_INLINE Scalar feasibilityBias(const ParametersT<Scalar>& p, const BeamFrameTermsT<Scalar>& t,
+                                      const Eigen::MatrixBase<Derived>& nu) {
   const Scalar phi_dot = pinned::beamRate(p, t, nu);
   return nu(0) * t.s1 * (nu(1) - phi_dot) - nu(2) * t.s2 * (nu(3) - phi_dot);
 }
@@ -98,8 +99,8 @@ using RobotInertias = RobotInertiasT<double>;
 ///   K(0,2) = (m0/4) cos(beta_1 - beta_2) - (I0z/l^2) s_1 s_2,
 ///   K(1,1) = K(3,3) = yaw.
 template <typename Scalar>
-EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> robotInertia(const RobotInertiasT<Scalar>& k,
-                                                      const BeamFrameTermsT<Scalar>& t) {
+COOPDYN_INLINE WheelMatrixT<Scalar> robotInertia(const RobotInertiasT<Scalar>& k,
+                                                 const BeamFrameTermsT<Scalar>& t) {
   WheelMatrixT<Scalar> K = WheelMatrixT<Scalar>::Zero();
   K(0, 0) = k.translation + k.beamHalf + k.beamTurn * t.s1 * t.s1;
   K(2, 2) = k.translation + k.beamHalf + k.beamTurn * t.s2 * t.s2;
@@ -112,10 +113,9 @@ EIGEN_ALWAYS_INLINE WheelMatrixT<Scalar> robotInertia(const RobotInertiasT<Scala
 /// velocities. nu . h = nu^T K_dot nu / 2 for every nu, so the power balance
 /// tau . q_N_dot = dE/dt + resistance power holds on every motion.
 template <typename Scalar, typename Derived>
-EIGEN_ALWAYS_INLINE WheelVectorT<Scalar> robotBias(const ParametersT<Scalar>& p,
-                                                   const RobotInertiasT<Scalar>& k,
-                                                   const BeamFrameTermsT<Scalar>& t,
-                                                   const Eigen::MatrixBase<Derived>& nu) {
+COOPDYN_INLINE WheelVectorT<Scalar> robotBias(const ParametersT<Scalar>& p, const RobotInertiasT<Scalar>& k,
+                                              const BeamFrameTermsT<Scalar>& t,
+                                              const Eigen::MatrixBase<Derived>& nu) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
   const Scalar v1 = nu(0), w1 = nu(1), v2 = nu(2), w2 = nu(3);
   const Scalar phi_dot = pinned::beamRate(p, t, nu);
