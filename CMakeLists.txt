@@ -40,6 +40,8 @@ if(COOPDYN_TOP_LEVEL)
     # And fewer random samples per property (tests/support/random_model.hpp):
     # the Release phase runs every property at full size.
     add_compile_definitions(COOPDYN_TEST_SAMPLES=100)
+    # And the templated tests in double only (tests/support/test_scalars.hpp).
+    add_compile_definitions(COOPDYN_TEST_DOUBLE_ONLY)
     # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in
     # std::regex, used by Catch2) once the sanitizers instrument the code; GCC's own
     # documentation warns of such false positives under -fsanitize.

@@ -11,13 +11,14 @@
 #include "coopdyn/control/linearization.hpp"
 #include "coopdyn/control/regressor.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 
 using coopdyn_test::NoMalloc;
 
 TEMPLATE_TEST_CASE("controllers, regressor and linearisation do not allocate", "[allocation][control]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   using S = TestType;
   coopdyn_test::RandomModel rng(41);
   const ParametersT<S> p = rng.parameters().cast<S>();

@@ -12,6 +12,7 @@
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
@@ -37,7 +38,7 @@ Eigen::VectorXd stackedSingularValues(RandomModel& rng, const Parameters& p, int
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("Y(q, qN_dot, qN_ddot) theta equals the inverse dynamics", "[regressor]", double, float) {
+TEMPLATE_TEST_CASE("Y(q, qN_dot, qN_ddot) theta equals the inverse dynamics", "[regressor]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rng;
   const double tol = coopdyn_test::Tolerance<S>::relative;

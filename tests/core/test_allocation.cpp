@@ -5,6 +5,7 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 
@@ -47,7 +48,7 @@ double evaluateModel(const PaperModelT<S>& model, const ConfigurationT<S>& q, co
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", double, float) {
+TEMPLATE_TEST_CASE("no evaluation allocates on the heap", "[allocation]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   coopdyn_test::RandomModel rnd(61);
   const ParametersT<S> p = rnd.parameters().cast<S>();

@@ -10,6 +10,7 @@
 #include "support/lagrange.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::Grad9AD;
@@ -97,7 +98,7 @@ TEST_CASE("M_dot - 2 C is skew-symmetric (M_dot by autodiff along q_dot)", "[dyn
   CHECK(worst < 1e-14);
 }
 
-TEMPLATE_TEST_CASE("M is symmetric positive definite for valid parameters", "[dynamics]", double, float) {
+TEMPLATE_TEST_CASE("M is symmetric positive definite for valid parameters", "[dynamics]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(25);
   for (int k = 0; k < coopdyn_test::kSamples; ++k) {

@@ -6,12 +6,13 @@
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
 using coopdyn_test::TimeAD;
 
-TEMPLATE_TEST_CASE("E on the constraints equals eq. 3.8 at q_dot = D q_N_dot", "[energy]", double, float) {
+TEMPLATE_TEST_CASE("E on the constraints equals eq. 3.8 at q_dot = D q_N_dot", "[energy]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(51);
   double worst = 0.0;

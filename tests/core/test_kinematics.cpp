@@ -6,12 +6,13 @@
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
 using coopdyn_test::relativeError;
 
-TEMPLATE_TEST_CASE("J D = 0 at random states and parameters", "[kinematics]", double, float) {
+TEMPLATE_TEST_CASE("J D = 0 at random states and parameters", "[kinematics]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd;
   double worst = 0.0;
@@ -29,7 +30,7 @@ TEMPLATE_TEST_CASE("J D = 0 at random states and parameters", "[kinematics]", do
 }
 
 TEMPLATE_TEST_CASE("q_dot from generalizedVelocity equals D q_N_dot and satisfies J q_dot = 0",
-                   "[kinematics]", double, float) {
+                   "[kinematics]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(7);
   double worstD = 0.0, worstResidual = 0.0;

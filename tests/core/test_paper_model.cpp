@@ -8,6 +8,7 @@
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
@@ -46,7 +47,7 @@ ConfigurationT<S> constraintResidualOfLambda(const ParametersT<S>& p, const Conf
 }  // namespace
 
 TEMPLATE_TEST_CASE("a PaperState's M_N, C_N, bias, torques, accelerations and energy equal the generic products",
-                   "[model]", double, float) {
+                   "[model]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(71);
   double worst[7] = {0, 0, 0, 0, 0, 0, 0};
@@ -79,7 +80,7 @@ TEMPLATE_TEST_CASE("a PaperState's M_N, C_N, bias, torques, accelerations and en
 }
 
 TEMPLATE_TEST_CASE("a PaperState's lambda satisfies all nine rows of eq. 3.13 with the 9x9 M, C and J", "[model]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(72);
   double worst = 0.0;
@@ -101,7 +102,7 @@ TEMPLATE_TEST_CASE("a PaperState's lambda satisfies all nine rows of eq. 3.13 wi
 }
 
 TEMPLATE_TEST_CASE("a PaperState's regressor times theta is the inverse dynamics of the generic products", "[model]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(73);
   double worstInverse = 0.0, worstReference = 0.0;

@@ -11,6 +11,7 @@
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
@@ -18,7 +19,7 @@ using coopdyn_test::relativeError;
 using coopdyn_test::TimeAD;
 using coopdyn_test::Tolerance;
 
-TEMPLATE_TEST_CASE("closed-form M_N equals the generic D^T M D", "[projected]", double, float) {
+TEMPLATE_TEST_CASE("closed-form M_N equals the generic D^T M D", "[projected]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(31);
   double worst = 0.0;
@@ -32,7 +33,7 @@ TEMPLATE_TEST_CASE("closed-form M_N equals the generic D^T M D", "[projected]", 
 }
 
 TEMPLATE_TEST_CASE("closed-form C_N and C_N q_N_dot equal the generic D^T (M D_dot + C D)", "[projected]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(32);
   double worstMatrix = 0.0, worstBias = 0.0;
@@ -50,7 +51,7 @@ TEMPLATE_TEST_CASE("closed-form C_N and C_N q_N_dot equal the generic D^T (M D_d
   CHECK(worstBias < Tolerance<S>::relative);
 }
 
-TEMPLATE_TEST_CASE("M_N is symmetric positive definite", "[projected]", double, float) {
+TEMPLATE_TEST_CASE("M_N is symmetric positive definite", "[projected]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(33);
   double smallest = 1e300;
@@ -115,7 +116,7 @@ TEST_CASE("the paper's step d/dt(D^T) M D = D^T M D_dot does not hold in general
   CHECK(relativeError(lhs, rhs) > 1e-3);
 }
 
-TEMPLATE_TEST_CASE("forwardDynamics(inverseDynamics(x)) = x", "[projected][dynamics]", double, float) {
+TEMPLATE_TEST_CASE("forwardDynamics(inverseDynamics(x)) = x", "[projected][dynamics]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(37);
   double worst = 0.0;
@@ -226,7 +227,7 @@ TEST_CASE("spinning the robots in place about M: torque from the rotational iner
   CHECK(tau(3) == Approx(-expected).epsilon(1e-13));
 }
 
-TEMPLATE_TEST_CASE("rest with zero acceleration needs no torque", "[projected][hand]", double, float) {
+TEMPLATE_TEST_CASE("rest with zero acceleration needs no torque", "[projected][hand]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(41);
   for (int k = 0; k < 100; ++k) {

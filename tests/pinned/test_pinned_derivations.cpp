@@ -12,6 +12,7 @@
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using namespace coopdyn_pinned_test;
@@ -34,7 +35,7 @@ double familyTolerance() {
 }  // namespace
 
 TEMPLATE_TEST_CASE("the torque family satisfies the Lagrange equations of eq. 3.8 projected on null(J_p)",
-                   "[pinned][lagrange]", double, float) {
+                   "[pinned][lagrange]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(901);
   double worst = 0.0, worstDirection = 0.0;
@@ -91,7 +92,7 @@ TEST_CASE("on the perpendicular set the Lagrange torques are unique and equal th
 }
 
 TEMPLATE_TEST_CASE("Newton-Euler of the bodies in world coordinates gives the library's forces and torques",
-                   "[pinned][newton_euler]", double, float) {
+                   "[pinned][newton_euler]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(904);
   double worstTau = 0.0, worstPer = 0.0, worstForces = 0.0;
@@ -118,7 +119,7 @@ TEMPLATE_TEST_CASE("Newton-Euler of the bodies in world coordinates gives the li
 }
 
 TEMPLATE_TEST_CASE("K is SPD and its projection on the feasible speeds is the Hessian of eq. 3.8",
-                   "[pinned][inertia]", double, float) {
+                   "[pinned][inertia]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   using Grad4AD = Eigen::AutoDiffScalar<Eigen::Vector4d>;
   RandomModel rnd(905);
@@ -152,7 +153,7 @@ TEMPLATE_TEST_CASE("K is SPD and its projection on the feasible speeds is the He
 }
 
 TEMPLATE_TEST_CASE("h satisfies nu . h = nu^T K_dot nu / 2 (K_dot by autodiff along the pinned motion)",
-                   "[pinned][inertia]", double, float) {
+                   "[pinned][inertia]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(906);
   double worst = 0.0;

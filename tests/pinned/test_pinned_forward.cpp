@@ -9,6 +9,7 @@
 #include "coopdyn/pinned.hpp"
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using namespace coopdyn_pinned_test;
@@ -35,7 +36,7 @@ struct RoundTrip {
 }  // namespace
 
 TEMPLATE_TEST_CASE("forward(inverse(x)) = x at random feasible states, and the internal force is recovered",
-                   "[pinned][forward]", double, float) {
+                   "[pinned][forward]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(931);
   double worstA = 0.0, worstS = 0.0;

@@ -10,13 +10,14 @@
 #include "pinned/pinned_reference.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using namespace coopdyn_pinned_test;
 using coopdyn_test::RandomModel;
 
 TEMPLATE_TEST_CASE("J_p q_dot = 0 for feasible wheel speeds, and q_dot is the geometric one",
-                   "[pinned][kinematics]", double, float) {
+                   "[pinned][kinematics]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(911);
   double worstResidual = 0.0, worstVelocity = 0.0, worstProjected = 0.0;

@@ -13,6 +13,7 @@
 #include "pinned/pinned_reference.hpp"
 #include "support/autodiff.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using namespace coopdyn_pinned_test;
@@ -38,7 +39,7 @@ struct Worst {
 
 TEMPLATE_TEST_CASE(
     "a PinnedState's M_N, bias, torques, forces, accelerations and energy equal the reference's",
-    "[pinned][model]", double, float) {
+    "[pinned][model]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   RandomModel rnd(951);
   Worst w;

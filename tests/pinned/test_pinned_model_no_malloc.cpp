@@ -9,6 +9,7 @@
 #include "coopdyn/coopdyn.hpp"
 #include "coopdyn/pinned.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 
@@ -47,7 +48,7 @@ double evaluateState(const pinned::PinnedModelT<S>& model, const ConfigurationT<
 }  // namespace
 
 TEMPLATE_TEST_CASE("no evaluation of a PinnedState allocates on the heap", "[pinned][model][allocation]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   using S = TestType;
   coopdyn_test::RandomModel rnd(955);
   const pinned::PinnedModelT<S> model(rnd.parameters().cast<S>());

@@ -6,6 +6,7 @@
 #include "coopdyn/coopdyn.hpp"
 #include "coopdyn/pinned.hpp"
 #include "support/random_model.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 
@@ -43,7 +44,7 @@ double evaluateEverything(const ParametersT<S>& p, const ConfigurationT<S>& q, c
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("no pinned-beam evaluation allocates on the heap", "[pinned][allocation]", double, float) {
+TEMPLATE_TEST_CASE("no pinned-beam evaluation allocates on the heap", "[pinned][allocation]", COOPDYN_TEST_FLOATS) {
   using S = TestType;
   coopdyn_test::RandomModel rnd(941);
   const ParametersT<S> p = rnd.parameters().cast<S>();

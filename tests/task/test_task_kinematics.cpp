@@ -16,6 +16,7 @@
 
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
+#include "support/test_scalars.hpp"
 
 using namespace coopdyn;
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
@@ -98,7 +99,7 @@ Task variedTask(Formation f) {
 // ------------------------------------------------------------------ profiles
 
 TEMPLATE_TEST_CASE("smoothstep has zero first and second derivatives at both ends and integral 1/2",
-                   "[profile]", double, float) {
+                   "[profile]", COOPDYN_TEST_FLOATS) {
   const ProfileSampleT<TestType> s0 = smoothstep(TestType(0)), s1 = smoothstep(TestType(1));
   CHECK(s0.value == TestType(0));
   CHECK(s1.value == TestType(1));
@@ -110,7 +111,7 @@ TEMPLATE_TEST_CASE("smoothstep has zero first and second derivatives at both end
 }
 
 TEMPLATE_TEST_CASE("a profile is continuous with its first two derivatives at every junction", "[profile]",
-                   double, float) {
+                   COOPDYN_TEST_FLOATS) {
   std::mt19937 rng(coopdyn_test::kSeed);
   const double eps = std::is_same_v<TestType, double> ? 1e-7 : 1e-3;
   const double tol = std::is_same_v<TestType, double> ? 1e-5 : 5e-2;
@@ -130,7 +131,7 @@ TEMPLATE_TEST_CASE("a profile is continuous with its first two derivatives at ev
   }
 }
 
-TEMPLATE_TEST_CASE("profile derivatives match central differences", "[profile]", double, float) {
+TEMPLATE_TEST_CASE("profile derivatives match central differences", "[profile]", COOPDYN_TEST_FLOATS) {
   std::mt19937 rng(coopdyn_test::kSeed + 1);
   const double h = std::is_same_v<TestType, double> ? 1e-5 : 2e-3;
   const double tol = coopdyn_test::Tolerance<TestType>::derivative;
@@ -184,7 +185,7 @@ TEST_CASE("a profile rejects non-positive durations, non-finite targets and too 
 
 // ---------------------------------------------------------------------- path
 
-TEMPLATE_TEST_CASE("constant speed and turn rate give an exact circular arc", "[path]", double, float) {
+TEMPLATE_TEST_CASE("constant speed and turn rate give an exact circular arc", "[path]", COOPDYN_TEST_FLOATS) {
   const double v = 0.4, w = 0.3, x0 = 1.25, y0 = -0.5, th0 = 0.3;
   VelocityProfileT<TestType> vp{TestType(v)}, wp{TestType(w)};
   vp.hold(TestType(7)).hold(TestType(6));

@@ -1,0 +1,15 @@
+#pragma once
+// The floating-point types of the templated tests (TEMPLATE_TEST_CASE):
+// double and float, or double alone in the sanitizer build
+// (COOPDYN_TEST_DOUBLE_ONLY, set by CMake with COOPDYN_SANITIZE). The
+// sanitizers look for memory errors and undefined behaviour; float runs the
+// same fixed-size code paths as double, and its instantiations, instrumented,
+// were a quarter of the sanitizer build's compile time. The Release build runs
+// both, and the *_instantiation tests instantiate every template in float
+// in both builds.
+
+#ifdef COOPDYN_TEST_DOUBLE_ONLY
+#define COOPDYN_TEST_FLOATS double
+#else
+#define COOPDYN_TEST_FLOATS double, float
+#endif
