@@ -22,17 +22,11 @@ template <typename Scalar>
 Scalar resistanceDirection(const Scalar& w, const Scalar& width) {
   using std::tanh;
   if (width > Scalar(0)) return tanh(w / width);
-  // Branch-free: the signs of wheel speeds are not predictable (0 for 0 and NaN).
-  return Scalar(static_cast<int>(w > Scalar(0)) - static_cast<int>(w < Scalar(0)));
-}
-
-/// resistanceDirection() for double: the exact sign as two selects between
-/// constants, which compile to a compare and a mask each (no conversion from
-/// an integer).
-inline double resistanceDirection(const double& w, const double& width) {
-  if (width > 0.0) return std::tanh(w / width);
-  const double positive = w > 0.0 ? 1.0 : 0.0;
-  const double negative = w < 0.0 ? 1.0 : 0.0;
+  // Branch-free: the signs of wheel speeds are not predictable (0 for 0 and
+  // NaN). Two selects between constants compile to a compare and a mask each
+  // for double and float, with no conversion from an integer.
+  const Scalar positive = w > Scalar(0) ? Scalar(1) : Scalar(0);
+  const Scalar negative = w < Scalar(0) ? Scalar(1) : Scalar(0);
   return positive - negative;
 }
 
