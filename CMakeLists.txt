@@ -26,7 +26,7 @@ if(COOPDYN_TOP_LEVEL)
   if(COOPDYN_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     # -Og -g1 after the build type's flags (the last -O and -g win), and for
-    # GCC -fno-tree-pta: with the sanitizers' instrumentation GCC's points-to
+    # GCC -fno-tree-pta (with the GNU-only flags below): with the sanitizers' instrumentation GCC's points-to
     # analysis takes half the compile time of the autodiff-heavy tests
     # (test_paper_model.cpp: 170 s at -O1, 90 s at -O1 -fno-tree-pta, 42 s at
     # -Og -fno-tree-pta, measured with -ftime-report), and the whole
@@ -34,19 +34,16 @@ if(COOPDYN_TOP_LEVEL)
     # as at -O1 (48 s). The sanitizers look for memory errors and undefined
     # behaviour, which the optimisation level does not hide.
     add_compile_options(-Og -g1)
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      add_compile_options(-fno-tree-pta)
-    endif()
     # And fewer random samples per property (tests/support/random_model.hpp):
     # the Release phase runs every property at full size.
     add_compile_definitions(COOPDYN_TEST_SAMPLES=100)
     # And the templated tests in double only (tests/support/test_scalars.hpp).
     add_compile_definitions(COOPDYN_TEST_DOUBLE_ONLY)
-    # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in
+    # GCC only: -fno-tree-pta (above), and GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in
     # std::regex, used by Catch2) once the sanitizers instrument the code; GCC's own
     # documentation warns of such false positives under -fsanitize.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      add_compile_options(-Wno-maybe-uninitialized)
+      add_compile_options(-fno-tree-pta -Wno-maybe-uninitialized)
     endif()
     add_link_options(-fsanitize=address,undefined)
   endif()

@@ -4,9 +4,10 @@
 // (COOPDYN_TEST_DOUBLE_ONLY, set by CMake with COOPDYN_SANITIZE). The
 // sanitizers look for memory errors and undefined behaviour; float runs the
 // same fixed-size code paths as double, and its instantiations, instrumented,
-// were a quarter of the sanitizer build's compile time. The Release build runs
-// both, and the *_instantiation tests instantiate every template in float
-// in both builds.
+// cost a quarter of test_paper_model.cpp's compile (45.7 s against 33.8 s)
+// and a tenth of the whole sanitizer build's (900 s against 810 s of CPU).
+// The Release build runs both, and the *_instantiation tests instantiate
+// every template in float in both builds.
 
 #ifdef COOPDYN_TEST_DOUBLE_ONLY
 #define COOPDYN_TEST_FLOATS double
