@@ -235,6 +235,34 @@ TEST_CASE("a PinnedModel validates its parameters once, at construction", "[pinn
   CHECK(f.parameters().m0 == float(d.m0));
 }
 
+TEST_CASE("K nu_dot + h from K's nonzero entries is the dense product, to the last bit", "[pinned][model]") {
+  // robotDynamicForces() reads K where robotInertia() can be nonzero and
+  // keeps the order of the dense product's other terms, so the torques of
+  // inverseDynamics() are those of K nu_dot + h (the CLI's CSV is byte-equal).
+  RandomModel rnd(2718);
+  for (int n = 0; n < 200; ++n) {
+    const Motion m = randomMotion(rnd);
+    const pinned::BeamFrameTerms t(m.q);
+    const pinned::RobotInertias k(m.p);
+    const WheelMatrix K = pinned::robotInertia(k, t);
+    const WheelVector nu = robotVelocities(m.p, m.u), nu_dot = robotVelocities(m.p, m.a);
+    const WheelVector h = pinned::robotBias(m.p, k, t, nu);
+    // The zeros the function skips: K couples no speed with a yaw rate and
+    // the two yaw rates with nothing.
+    const int zeros[5][2] = {{0, 1}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& z : zeros) {
+      CHECK(K(z[0], z[1]) == 0.0);
+      CHECK(K(z[1], z[0]) == 0.0);
+    }
+    const WheelVector dense = K * nu_dot + h;
+    CHECK(pinned::robotDynamicForces(K, nu_dot, h) == dense);
+    // Negative control: a coupling the function does not read changes the dense product.
+    WheelMatrix coupled = K;
+    coupled(0, 1) = 1.0;
+    CHECK(pinned::robotDynamicForces(coupled, nu_dot, h) != WheelVector(coupled * nu_dot + h));
+  }
+}
+
 TEST_CASE("the pinned free functions give what the model class gives", "[pinned][model]") {
   // They are one-line wrappers: equal to the last bit, which also shows that
   // every argument (allocation, width, stabilisation) reaches the class.
