@@ -56,7 +56,8 @@ endif()
 
 # coopdyn_casadi_generated_c(<variable> [OPTIMIZATION <flag>] [ARGS <generate_c arguments>...]):
 # the generated C of every registered model's functions (tests/casadi/generate_c.cpp,
-# <model>.c in this directory's build tree), written at build time and listed in
+# <model>.c in this directory's build tree, and c_math.c, their sin, cos and tanh
+# alone), written at build time and listed in
 # <variable> for a target of this directory to compile (a custom command's output
 # is visible in the directory that defines it only). OPTIMIZATION is the flag they
 # are compiled with (default -O2); ARGS are passed on to generate_c after the
@@ -76,6 +77,7 @@ function(coopdyn_casadi_generated_c variable)
   foreach(model paper pinned slot)
     list(APPEND files ${dir}/${model}.c)
   endforeach()
+  list(APPEND files ${dir}/c_math.c)
   add_custom_command(OUTPUT ${files}
                      COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
                      COMMAND coopdyn_generate_c ${dir} ${_gen_ARGS}

@@ -1,8 +1,10 @@
 // Writes the generated C of every registered model's functions
-// (tests/casadi/test_generated_c.cpp and bench/bench_casadi.cpp compile and
+// (tests/casadi/test_generated_c.cpp and bench/bench_linearization.cpp compile and
 // call it): generate_c <directory> [<slot_stiffness> <slot_damping>] writes
 // <directory>/<model>.c for each model, at the default parameters or with
-// the slot's spring and damper given (N/m, N s/m).
+// the slot's spring and damper given (N/m, N s/m), and <directory>/c_math.c,
+// the generated C's sin, cos and tanh (coopdyn/casadi/generated_c_math.hpp)
+// as coopdyn_generated_sin, _cos and _tanh.
 
 #include <cstdlib>
 #include <fstream>
@@ -36,6 +38,17 @@ int main(int argc, char** argv) {
       std::cerr << "generate_c: cannot write " << argv[1] << "/" << name << ".c\n";
       return 1;
     }
+  }
+  // The inlined sin, cos and tanh alone, for test_generated_c to compare with the C library's.
+  std::ofstream math(std::string(argv[1]) + "/c_math.c");
+  math << "#include <math.h>\n"
+       << coopdyn::casadi_export::generatedCMath()
+       << "double coopdyn_generated_sin(double x) { return coopdyn_sin(x); }\n"
+          "double coopdyn_generated_cos(double x) { return coopdyn_cos(x); }\n"
+          "double coopdyn_generated_tanh(double x) { return coopdyn_tanh(x); }\n";
+  if (!math) {
+    std::cerr << "generate_c: cannot write " << argv[1] << "/c_math.c\n";
+    return 1;
   }
   return 0;
 }

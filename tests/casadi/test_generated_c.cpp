@@ -1,9 +1,14 @@
 // The generated C of every model's functions (tests/casadi/generate_c.cpp,
 // at the default parameters and a resistance width of 0.05 rad/s), compiled
 // into this test and called through CasADi's C calling convention, against
-// the double closed forms and the AutoDiffScalar linearisation.
+// the double closed forms and the AutoDiffScalar linearisation; the generated
+// C's own sin, cos and tanh (c_math.c) against the C library's.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -131,4 +136,49 @@ TEMPLATE_LIST_TEST_CASE("generated C equals the double closed forms and the Auto
   CHECK(inverse_error < 1e-12);
   CHECK(A_error < 1e-10);
   CHECK(B_error < 1e-10);
+}
+
+extern "C" double coopdyn_generated_sin(double x);
+extern "C" double coopdyn_generated_cos(double x);
+extern "C" double coopdyn_generated_tanh(double x);
+
+TEST_CASE("generated C's sin, cos and tanh equal the C library's", "[casadi][generated_c]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-100.0, 100.0), far(-1e6, 1e6), speed(-30.0, 30.0);
+  std::vector<double> angles = {
+      0.0, -0.0, 1e-300, 3.141592653589793, -1.5707963267948966, 4.9e4, -4.9e4, 4.9000000000000007e4, 1e7};
+  for (int i = 0; i < 100000; ++i) angles.push_back(angle(rng));
+  for (int i = 0; i < 1000; ++i) angles.push_back(far(rng));
+  double sin_cos_error = 0.0;
+  for (double x : angles) {
+    sin_cos_error = std::max(sin_cos_error, std::abs(coopdyn_generated_sin(x) - std::sin(x)));
+    sin_cos_error = std::max(sin_cos_error, std::abs(coopdyn_generated_cos(x) - std::cos(x)));
+  }
+  // Absolute, 2 ulp of 1 (core/sin_cos.hpp's bound).
+  CHECK(sin_cos_error <= 4.5e-16);
+
+  // tanh on both sides of the series' bound (1/16) and of 22, small and large, relative.
+  std::vector<double> speeds = {0.0,       1e-300, 1e-20, 1e-8,   0.0624999, 0.0625,
+                                0.0625001, 21.999, 22.0,  22.001, 700.0};
+  for (int i = 0; i < 100000; ++i) speeds.push_back(speed(rng));
+  for (int e = -300; e <= 2; ++e) speeds.push_back(1.2345 * std::pow(10.0, e));
+  double tanh_error = 0.0;
+  for (double v : speeds) {
+    for (double x : {v, -v}) {
+      const double reference = std::tanh(x);
+      tanh_error = std::max(tanh_error, std::abs(coopdyn_generated_tanh(x) - reference) /
+                                            std::max(std::abs(reference), 1e-300));
+    }
+  }
+  CHECK(tanh_error < 2e-15);
+  WARN("generated C math: sin/cos absolute error " << sin_cos_error << ", tanh relative error "
+                                                   << tanh_error);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  CHECK(std::isnan(coopdyn_generated_sin(nan)));
+  CHECK(std::isnan(coopdyn_generated_cos(inf)));
+  CHECK(std::isnan(coopdyn_generated_tanh(nan)));
+  CHECK(coopdyn_generated_tanh(inf) == 1.0);
+  CHECK(coopdyn_generated_tanh(-inf) == -1.0);
+  CHECK(std::signbit(coopdyn_generated_tanh(-0.0)));
 }

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "coopdyn/casadi.hpp"
+#include "coopdyn/casadi/generated_c_math.hpp"
+#include "coopdyn/casadi/shared_reciprocals.hpp"
 #include "coopdyn/core/parameters.hpp"
 #include "coopdyn/models/registry.hpp"
 
@@ -130,7 +132,7 @@ std::map<std::string, casadi::Function> modelFunctions(const Parameters& p,
                        const std::vector<std::string>& in_names, const std::vector<SX>& res,
                        const std::vector<std::string>& res_names) {
     const auto [inputs, input_names] = with(in, in_names);
-    out.emplace(name, casadi::Function(name, inputs, res, input_names, res_names));
+    out.emplace(name, casadi::Function(name, inputs, shareReciprocals(inputs, res), input_names, res_names));
   };
 
   add("f", {x, tau}, {"x", "tau"}, {xdot}, {"x_dot"});
@@ -185,8 +187,10 @@ inline std::string serialize(const std::vector<casadi::Function>& functions) {
 /// calling convention (docs/casadi.md, "Export").
 inline std::string generateC(const std::vector<casadi::Function>& functions, const std::string& prefix) {
   casadi::CodeGenerator generator(prefix + ".c", casadi::Dict{{"with_header", false}});
+  // expand() rebuilds the graph: as built (shareReciprocals()), not simplified again.
+  const WithoutSimplification without_simplification;
   for (const casadi::Function& f : functions) generator.add(f.expand(prefix + "_" + f.name()));
-  return generator.dump();
+  return withGeneratedCMath(generator.dump());
 }
 
 }  // namespace casadi_export
