@@ -11,9 +11,9 @@
 ///   both. Beyond |x| = 4.9e4 rad, and for NaN or infinities, the C library's
 ///   sin and cos.
 /// - coopdyn_tanh(x): an odd Taylor polynomial to x^11 for |x| < 1/16
-///   (relative error below 1e-16), else (1 - e) / (1 + e) with
-///   e = exp(-2 min(|x|, 22)) by the C library (a few ulp; 1 beyond 22); the
-///   C library's tanh goes through expm1, a longer path.
+///   (relative error below 1e-16), (1 - e) / (1 + e) with e = exp(-2|x|)
+///   by the C library up to |x| = 22 (a few ulp), +-1 beyond; the C
+///   library's tanh goes through expm1, a longer path.
 ///
 /// tests/casadi/test_generated_c.cpp compares the generated functions with
 /// the models' double closed forms and linearizeDynamics().
@@ -80,16 +80,19 @@ inline std::string generatedCMath() {
          "  coopdyn_sin_cos_table(in_range ? x : 0.0, &s, &c);\n"
          "  return in_range ? c : cos(x);\n"
          "}\n"
-         /* Both sides run and one is selected, without a branch: near rest the
+         /* Beyond |x| = 22 (a wheel turning at 22 widths), 1 without exp: a branch
+            that goes the same way while a wheel turns. Below, the series and exp's
+            quotient both run and one is selected, without a branch: near rest the
             speeds cross 1/16 as often as not, and a branch's cost in the generated
-            function depended on the code's layout. exp(-44) makes the quotient 1.
-            The C library's exp is a short, table-driven path; a Taylor series of
-            exp inlined here measured slower (a longer dependency chain). */
+            function depended on the code's layout. The C library's exp is a short,
+            table-driven path; a Taylor series of exp inlined here measured slower
+            (a longer dependency chain). */
          "static inline double coopdyn_tanh(double x) {\n"
          "  const double a = fabs(x), z = x * x;\n"
          "  const double small = a + a * z * (-1.0 / 3.0 + z * (2.0 / 15.0 + z * (-17.0 / 315.0 +\n"
          "      z * (62.0 / 2835.0 + z * (-1382.0 / 155925.0 + z * (21844.0 / 6081075.0))))));\n"
-         "  const double e = exp(-2.0 * (a > 22.0 ? 22.0 : a));\n"
+         "  if (a > 22.0) return copysign(1.0, x);\n"
+         "  const double e = exp(-2.0 * a);\n"
          "  const double large = (1.0 - e) / (1.0 + e);\n"
          "  return copysign(a < 0.0625 ? small : large, x); /* tanh(-0) = -0 */\n"
          "}\n";
