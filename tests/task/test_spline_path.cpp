@@ -243,3 +243,26 @@ TEST_CASE("waypoint lists that make no path are refused, naming the waypoint", "
   back << 0.0, 1.0, 0.0, 0.0, 0.0, 0.0;
   CHECK_THROWS_AS(SplinePath(back), TrajectoryError);
 }
+
+TEST_CASE("the knot guide finds the binary search's knot for every x", "[path]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> gap(1e-6, 1.0);
+  for (const int n : {1, 2, 3, 17, 500}) {
+    std::vector<double> knots(1, -0.3);
+    // Unevenly spaced knots: clusters of tiny gaps beside wide ones.
+    for (int k = 1; k < n; ++k) knots.push_back(knots.back() + std::pow(gap(rng), 4));
+    const KnotGuide<double> guide(knots, knots.size());
+    std::vector<double> xs = {knots.front() - 1.0, knots.back() + 1.0, std::nan("")};
+    for (const double k : knots) {
+      xs.insert(xs.end(), {k, std::nextafter(k, -1e9), std::nextafter(k, 1e9)});
+    }
+    std::uniform_real_distribution<double> anywhere(knots.front() - 0.1, knots.back() + 0.1);
+    for (int j = 0; j < 2000; ++j) xs.push_back(anywhere(rng));
+    int mismatches = 0;
+    for (const double x : xs) {
+      if (guide.lastAtOrBelow(knots, x) != lastKnotAtOrBelow(knots, knots.size(), x)) ++mismatches;
+    }
+    INFO(n << " knots");
+    CHECK(mismatches == 0);
+  }
+}

@@ -106,6 +106,7 @@ class SplinePathT {
     curve_ = QuinticSplineT<Scalar, 2>(chord, waypoints);
     chord_.assign(chord.data(), chord.data() + n);
     tabulate();
+    guide_ = KnotGuide<Scalar>(s_, s_.size());
     span_.resize(p_.size());
     for (std::size_t k = 0; k < p_.size(); ++k) span_[k] = curve_.span(p_[k]);
     waypointS_.resize(static_cast<std::size_t>(n));
@@ -181,7 +182,7 @@ class SplinePathT {
   // (Newton's method outside [0, L]); k is the knot below s.
   Scalar parameterAt(const Scalar& s, std::size_t* k) const noexcept {
     using std::abs;
-    *k = lastKnotAtOrBelow(s_, s_.size(), s);
+    *k = guide_.lastAtOrBelow(s_, s);
     if (s >= s_.front() && *k + 1 < s_.size()) return hermite(*k, s);
     const Scalar pk = p_[*k], sk = s_[*k];
     Scalar p = pk + (s - sk) / speed(pk);
@@ -338,6 +339,7 @@ class SplinePathT {
   QuinticSplineT<Scalar, 2> curve_;
   std::vector<Scalar> chord_;      // waypoints' chord parameters
   std::vector<Scalar> p_, s_;      // the arc-length table: parameter and arc length at each knot
+  KnotGuide<Scalar> guide_;        // the table's knot below s, in O(1)
   std::vector<Scalar> d1_, d2_;    // dp/ds and d^2p/ds^2 at each knot
   std::vector<Scalar> theta_;      // unwrapped tangent angle at each knot
   std::vector<Vector2> tangent_;   // the unit tangent at each knot
