@@ -107,6 +107,8 @@ class SplinePathT {
     chord_.assign(chord.data(), chord.data() + n);
     tabulate();
     guide_ = KnotGuide<Scalar>(s_, s_.size());
+    inverseWidth_.resize(s_.size());
+    for (std::size_t k = 0; k + 1 < s_.size(); ++k) inverseWidth_[k] = Scalar(1) / (s_[k + 1] - s_[k]);
     span_.resize(p_.size());
     for (std::size_t k = 0; k < p_.size(); ++k) span_[k] = curve_.span(p_[k]);
     waypointS_.resize(static_cast<std::size_t>(n));
@@ -183,7 +185,7 @@ class SplinePathT {
   Scalar parameterAt(const Scalar& s, std::size_t* k) const noexcept {
     using std::abs;
     *k = guide_.lastAtOrBelow(s_, s);
-    if (s >= s_.front() && *k + 1 < s_.size()) return hermite(*k, s);
+    if (s >= s_.front() && *k + 1 < s_.size()) return hermite(*k, (s - s_[*k]) * inverseWidth_[*k]);
     const Scalar pk = p_[*k], sk = s_[*k];
     Scalar p = pk + (s - sk) / speed(pk);
     const Scalar tol = Scalar(4 * eps()) * (abs(p) + p_.back());
@@ -195,10 +197,11 @@ class SplinePathT {
     return p;
   }
 
-  // The quintic Hermite interpolant of p(s) on [s_k, s_k+1] from p, dp/ds, d^2p/ds^2 at both ends.
-  Scalar hermite(std::size_t k, const Scalar& s) const noexcept {
+  // The quintic Hermite interpolant of p(s) on [s_k, s_k+1] from p, dp/ds, d^2p/ds^2 at both ends,
+  // at t = (s - s_k) / (s_k+1 - s_k).
+  Scalar hermite(std::size_t k, const Scalar& t) const noexcept {
     const Scalar h = s_[k + 1] - s_[k];
-    const Scalar t = (s - s_[k]) / h, t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
+    const Scalar t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
     const Scalar H0 = Scalar(1) - Scalar(10) * t3 + Scalar(15) * t4 - Scalar(6) * t5;
     const Scalar H1 = t - Scalar(6) * t3 + Scalar(8) * t4 - Scalar(3) * t5;
     const Scalar H2 = (t2 - Scalar(3) * t3 + Scalar(3) * t4 - t5) / Scalar(2);
@@ -218,7 +221,7 @@ class SplinePathT {
   }
 
   PathPointT<Scalar> pointAt(const Scalar& p, const Scalar& s, std::size_t k) const noexcept {
-    using std::atan;
+    using std::abs;
     using std::atan2;
     using std::sqrt;
     // The table's interval lies in one span (every spline knot is a table knot), so it names the span;
@@ -242,16 +245,35 @@ class SplinePathT {
     out.s = s;
     out.x = d(0, 0);
     out.y = d(1, 0);
-    // theta on the knot's branch: the turn from the knot's unit tangent e_k, below pi/2 in size
-    // (the tangent turns by at most 0.5 rad between knots), so an arctangent, not atan2.
+    // theta on the knot's branch: theta_k plus the turn from the knot's unit tangent e_k, in
+    // practice at most 0.5 rad (the tangent turns by at most that between knots), so that
+    // tan(turn / 2) = across / (sigma + along) is at most tan(0.25) and the arctangent's series
+    // is short; atan2 for a larger turn.
     const Vector2& e = tangent_[k];
     const Scalar along = e.dot(c1), across = cross(e, c1);
-    const Scalar turn = along > Scalar(0) ? atan(across / along) : atan2(across, along);
+    const Scalar half = across / (sigma + along);
+    const Scalar turn = abs(half) <= Scalar(kSmallTangent) ? Scalar(2) * smallArctangent(half) : atan2(across, along);
     out.theta = theta_[k] + turn;
     out.kappa = kappa;
     out.kappa_s = kappa_p * r1;
     out.kappa_ss = kappa_pp * r2 - kappa_p * sigma_p * r3;
     return out;
+  }
+
+  // The bound on |z| below which smallArctangent is exact: tan(0.25), rounded up.
+  static constexpr double kSmallTangent = 0.2554;
+
+  // atan(z) for |z| <= kSmallTangent: its alternating series to z^29, whose remainder (below
+  // the next term, 0.2554^31 / 31 = 1.3e-20) is far below the rounding of the result. The
+  // series in z^4, the even and the odd terms apart: two chains of 8 and 7 steps, not one of 15.
+  static Scalar smallArctangent(const Scalar& z) noexcept {
+    const Scalar z2 = z * z, z4 = z2 * z2;
+    Scalar even(0), odd(0);  // sum of z^(4j) / (4j + 1) and of -z^(4j) / (4j + 3)
+    for (int j = 7; j >= 0; --j) {
+      even = Scalar(1.0 / (4 * j + 1)) + z4 * even;
+      if (j < 7) odd = Scalar(-1.0 / (4 * j + 3)) + z4 * odd;
+    }
+    return z * (even + z2 * odd);
   }
 
   // The arc-length table over every span of the spline.
@@ -294,7 +316,7 @@ class SplinePathT {
     for (const double f : {0.25, 0.5, 0.75}) {
       const Scalar pf = a + (b - a) * Scalar(f);
       const Scalar sf = s_[k] + integrateSpeed(a, pf);
-      if (abs(hermite(k, sf) - pf) > Scalar(kArcLengthTolerance / 4) * total) smooth = false;
+      if (abs(hermite(k, (sf - s_[k]) / (s_[k + 1] - s_[k])) - pf) > Scalar(kArcLengthTolerance / 4) * total) smooth = false;
     }
     p_.pop_back();
     s_.pop_back();
@@ -340,6 +362,7 @@ class SplinePathT {
   std::vector<Scalar> chord_;      // waypoints' chord parameters
   std::vector<Scalar> p_, s_;      // the arc-length table: parameter and arc length at each knot
   KnotGuide<Scalar> guide_;        // the table's knot below s, in O(1)
+  std::vector<Scalar> inverseWidth_;  // 1 / (s_k+1 - s_k)
   std::vector<Scalar> d1_, d2_;    // dp/ds and d^2p/ds^2 at each knot
   std::vector<Scalar> theta_;      // unwrapped tangent angle at each knot
   std::vector<Vector2> tangent_;   // the unit tangent at each knot
