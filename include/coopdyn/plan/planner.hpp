@@ -104,15 +104,7 @@ class PathPlanner {
     const int n = static_cast<int>(coefficients_.size());
     grid_.resize(n, rowsPerStage(limits_, Quantities::kHasGroundForces, discretization));  // keeps s
     plan_.discretization = discretization;
-    const WheelVector loads = model_->parameters().N;
     for (int i = 0; i < n; ++i) {
-      ConstraintRow* rows = grid_.stageRows(i);
-      int count = appendConstraintRows<Quantities>(coefficients_[i], limits_, friction_, loads, 0.0, rows);
-      if (discretization == Discretization::kInterpolation && i + 1 < n) {
-        count += appendConstraintRows<Quantities>(coefficients_[i + 1], limits_, friction_, loads,
-                                                  2.0 * grid_.delta(i), rows + count);
-      }
-      grid_.rowCount[i] = count;
       const double rate = coefficients_[i].wheel_rate;
       if (std::isfinite(limits_.wheel_speed_max) && rate > 0.0) {
         const double speed = limits_.wheel_speed_max / rate;
@@ -121,6 +113,8 @@ class PathPlanner {
           grid_.xMaxLimit[i] = ActiveLimit{LimitKind::kWheelSpeed, coefficients_[i].fastest_wheel};
         }
       }
+      // Every pass asks for x in [0, xMax] only: the facets that bound u nowhere there are left out.
+      grid_.rowCount[i] = writeStageRows(i, discretization, grid_.xMax[i], grid_.stageRows(i));
       grid_.finishStage(i);
     }
   }
@@ -152,6 +146,18 @@ class PathPlanner {
   const Model& model() const noexcept { return *model_; }
 
  private:
+  // The rows of gridpoint i for x in [0, xHi] (xHi infinite: every row) into `rows`; their number.
+  int writeStageRows(int i, Discretization discretization, double xHi, ConstraintRow* rows) const noexcept {
+    const WheelVector loads = model_->parameters().N;
+    const double xLo = std::isfinite(xHi) ? 0.0 : -xHi;
+    int count = appendConstraintRows<Quantities>(coefficients_[i], limits_, friction_, loads, 0.0, rows, xLo, xHi);
+    if (discretization == Discretization::kInterpolation && i + 1 < grid_.size()) {
+      count += appendConstraintRows<Quantities>(coefficients_[i + 1], limits_, friction_, loads,
+                                                2.0 * grid_.delta(i), rows + count, xLo, xHi);
+    }
+    return count;
+  }
+
   // The greedy forward pass (TOPP-RA, Algorithm 1, steps 8-11) with the
   // active limit of each step, and the times.
   void forwardPass() {
@@ -212,9 +218,11 @@ class PathPlanner {
     int at = empty;
     double worst = 0.0;
     ActiveLimit limit;
+    // Every row, the left-out facets too (the rest state's worst row may be one of them).
+    std::vector<ConstraintRow> rows(static_cast<std::size_t>(grid_.rowsPerStage));
     for (int i = 0; i < grid_.size() && limit.kind == LimitKind::kNone; ++i) {
-      const ConstraintRow* rows = grid_.stageRows(i);
-      for (int k = 0; k < grid_.rowCount[i]; ++k) {
+      const int count = writeStageRows(i, plan_.discretization, std::numeric_limits<double>::infinity(), rows.data());
+      for (int k = 0; k < count; ++k) {
         if (rows[k].r < worst - kActiveSlack) {
           worst = rows[k].r;
           limit = rows[k].limit;

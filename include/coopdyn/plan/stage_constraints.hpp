@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "coopdyn/plan/limits.hpp"
@@ -50,12 +51,16 @@ struct ConstraintRow {
 };
 
 /// The directions of the friction polygon's facets, cos and sin of 2 pi k / n,
-/// and its inradius per unit circumradius, cos(pi / n): computed once.
+/// its inradius per unit circumradius, cos(pi / n), and its vertices on the
+/// unit circle, vertex k between facets k and k + 1 at angle 2 pi (k + 1/2) / n:
+/// computed once.
 struct FrictionPolygon {
   int facets = 0;
   double inscribed = 1.0;
   std::array<double, kMaxFrictionFacets> cosine{};
   std::array<double, kMaxFrictionFacets> sine{};
+  std::array<double, kMaxFrictionFacets> vertexCosine{};
+  std::array<double, kMaxFrictionFacets> vertexSine{};
 
   /// The facets' cosines and sines for limits.friction_facets (<= kMaxFrictionFacets).
   explicit FrictionPolygon(const PlanLimits& limits)
@@ -65,18 +70,80 @@ struct FrictionPolygon {
     for (int k = 0; k < facets; ++k) {
       cosine[k] = std::cos(2.0 * EIGEN_PI * k / facets);
       sine[k] = std::sin(2.0 * EIGEN_PI * k / facets);
+      vertexCosine[k] = std::cos(2.0 * EIGEN_PI * (k + 0.5) / facets);
+      vertexSine[k] = std::sin(2.0 * EIGEN_PI * (k + 0.5) / facets);
     }
   }
 };
 
+namespace detail {
+
+/// Which facets of one wheel's friction polygon can bound u for some x in
+/// [xLo, xHi] (docs/planning.md, "The friction polygon's facets"). The
+/// wheel's force, per unit of its capacity, is F = A u + B x + C; facet k
+/// reads n_k . F <= cos(pi / n). With A . n_k > 0 it bounds u from above, by
+/// the line where F(u, x) leaves the polygon through facet k; two such
+/// facets' lines cross where F's line {F(u, x) : u} passes through their
+/// common vertex V, i.e. where t(x) = A x (B x + C) equals A x V. Along the
+/// facets that face A those values A x V rise with the vertex's angle, so
+/// the least of their lines is a chain in that order: facet k is the bound
+/// for t(x) between A x (its two vertices), the first and the last facet of
+/// the chain beyond. Over [xLo, xHi], t runs between t(xLo) and t(xHi), and
+/// only the facets whose stretch meets that range can bound u there: the
+/// others are dropped, exactly (a margin of rounding keeps the ties). The
+/// facets that face away from A bound u from below, in the same way; those
+/// along A (no u) bound x and are kept. keep[k] is set for each facet kept.
+inline void frictionFacetsToKeep(const FrictionPolygon& polygon, double ax, double ay, double bx, double by,
+                                 double cx, double cy, double r, double xLo, double xHi, bool* keep) noexcept {
+  const int n = polygon.facets;
+  // kind[1 + k]: +1 when facet k bounds u from above, -1 from below, 0 when its row may have no
+  // u for toLine() (|p| within a band that holds every such row: such facets are kept); w[1 + k]
+  // = A x V at vertex k (between facets k and k + 1). Both padded with their cyclic neighbours.
+  int kind[kMaxFrictionFacets + 2];
+  double w[kMaxFrictionFacets + 2];
+  const double radius = r / polygon.inscribed;  // the vertices' circle: 1, or 0 without load
+  const double band =
+      kZeroCoefficient * (1.0 + std::abs(bx) + std::abs(by) + std::abs(r) + std::abs(cx) + std::abs(cy));
+  for (int k = 0; k < n; ++k) {
+    const double p = polygon.cosine[k] * ax + polygon.sine[k] * ay;
+    kind[1 + k] = static_cast<int>(p > band) - static_cast<int>(p < -band);
+    w[1 + k] = radius * (ax * polygon.vertexSine[k] - ay * polygon.vertexCosine[k]);
+  }
+  kind[0] = kind[n];
+  kind[n + 1] = kind[1];
+  w[0] = w[n];
+  const double tc = ax * cy - ay * cx, tb = ax * by - ay * bx;
+  const double tLo = tc + tb * xLo, tHi = tc + tb * xHi;
+  double t1 = std::min(tLo, tHi), t2 = std::max(tLo, tHi);
+  const double margin = 1e-9 * (std::abs(t1) + std::abs(t2) + radius * (std::abs(ax) + std::abs(ay)));
+  t1 -= margin;
+  t2 += margin;
+  for (int k = 0; k < n; ++k) {
+    // Facet k's stretch of t lies between w[k] (its first vertex) and w[1 + k] (its second):
+    // rising for an upper line, falling for a lower one; the chain's ends reach on to infinity.
+    const int own = kind[1 + k];
+    const bool first = kind[k] != own, last = kind[2 + k] != own;
+    const double w0 = w[k], w1 = w[1 + k];
+    const bool upper = (w1 >= t1 || last) && (w0 <= t2 || first);
+    const bool lower = (w0 >= t1 || first) && (w1 <= t2 || last);
+    keep[k] = own == 0 || (own > 0 ? upper : lower);
+  }
+}
+
+}  // namespace detail
+
 /// The rows of one model's quantities at one gridpoint; `shift` is 0 for the
 /// gridpoint's own constraints and 2 delta_i for the next gridpoint's under
 /// interpolation. Appends to `out` and returns the number of rows written
-/// (at most 8 + 4 limits.friction_facets). Allocation-free.
+/// (at most 8 + 4 limits.friction_facets). With a finite range [xLo, xHi] of
+/// x ((m/s)^2), a friction facet that bounds u nowhere on it is left out
+/// (detail::frictionFacetsToKeep): the rows then describe the same set for x
+/// in that range. Allocation-free.
 template <typename Quantities, int Size>
 int appendConstraintRows(const PathCoefficientsT<Size>& k, const PlanLimits& limits,
                          const FrictionPolygon& polygon, const WheelVector& loads, double shift,
-                         ConstraintRow* out) noexcept {
+                         ConstraintRow* out, double xLo = -std::numeric_limits<double>::infinity(),
+                         double xHi = std::numeric_limits<double>::infinity()) noexcept {
   int n = 0;
   for (int w = 0; w < kNumWheels; ++w) {
     const double tau = limits.tau_max(w);
@@ -95,7 +162,14 @@ int appendConstraintRows(const PathCoefficientsT<Size>& k, const PlanLimits& lim
       const double ax = (k.a(ix) + shift * k.b(ix)) * scale, ay = (k.a(iy) + shift * k.b(iy)) * scale;
       const double bx = k.b(ix) * scale, by = k.b(iy) * scale, cx = k.c(ix) * scale, cy = k.c(iy) * scale;
       const double r = capacity * scale * polygon.inscribed;
+      bool keep[kMaxFrictionFacets];
+      if (std::isfinite(xLo) && std::isfinite(xHi)) {
+        detail::frictionFacetsToKeep(polygon, ax, ay, bx, by, cx, cy, r, xLo, xHi, keep);
+      } else {
+        std::fill(keep, keep + polygon.facets, true);
+      }
       for (int f = 0; f < polygon.facets; ++f) {
+        if (!keep[f]) continue;
         const double c = polygon.cosine[f], sn = polygon.sine[f];
         out[n++] = ConstraintRow{c * ax + sn * ay, c * bx + sn * by, r - (c * cx + sn * cy),
                                  ActiveLimit{LimitKind::kFriction, w}};
