@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "coopdyn/plan/polygon_projection.hpp"
+#include "coopdyn/plan/stage_constraints.hpp"
 
 using coopdyn::plan::Interval;
 using coopdyn::plan::Line;
@@ -102,4 +103,81 @@ TEST_CASE("projectOntoY: a triangle by hand, and zRange at a fixed y", "[plan][l
   const Interval w = projectRows(wedge, 2, -3.0, 3.0, scratch);
   CHECK(w.lo == Approx(-3.0));
   CHECK(w.hi == Approx(1.0).epsilon(1e-15));
+}
+
+using namespace coopdyn;
+using namespace coopdyn::plan;
+
+namespace {
+
+// The ground-force layout of the pinned beam: 4 torques, then Fx and Fy of the 4 wheels.
+struct ForceRows {
+  static constexpr int kSize = 12;
+  static constexpr int kTorque = 0;
+  static constexpr int kFx = 4;
+  static constexpr int kFy = 8;
+  static constexpr bool kHasGroundForces = true;
+};
+
+// The range of u at x of the rows, by their lines.
+Interval uRange(const std::vector<ConstraintRow>& rows, int count, double x) {
+  std::vector<Line> upper, lower;
+  double yLo = -1e300, yHi = 1e300;
+  for (int k = 0; k < count; ++k) {
+    Line line{0.0, 0.0};
+    const RowKind kind = toLine(LinearRow{rows[k].p, rows[k].q, rows[k].r}, line, yLo, yHi);
+    if (kind == RowKind::kUpper) upper.push_back(line);
+    if (kind == RowKind::kLower) lower.push_back(line);
+  }
+  LinePolygon polygon;
+  polygon.upper[0] = LineSpan{upper.data(), static_cast<int>(upper.size())};
+  polygon.lower[0] = LineSpan{lower.data(), static_cast<int>(lower.size())};
+  return zRange(polygon, x);
+}
+
+}  // namespace
+
+TEST_CASE("the friction facets left out bound u nowhere on the range of x, and only there", "[plan]") {
+  // Every facet's row against the rows kept for x in [0, xHi]: the same range of u at every x
+  // of [0, xHi] (each bound equal to rounding), on random forces F = A u + B x + C.
+  PlanLimits limits;
+  limits.tau_max.setConstant(0.5);
+  limits.mu = 0.05;
+  const WheelVector loads(40.0, 45.0, 50.0, 0.0);  // the last wheel without load
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int keptRows = 0, allRows = 0, differsOutside = 0;
+  double worst = 0.0;
+  for (const int facets : {3, 8, 32, 64}) {
+    limits.friction_facets = facets;
+    const FrictionPolygon polygon(limits);
+    const int capacity = rowsPerStage(limits, true, Discretization::kCollocation);
+    std::vector<ConstraintRow> every(capacity), kept(capacity);
+    for (int trial = 0; trial < 200; ++trial) {
+      PathCoefficientsT<12> k;
+      k.a = Eigen::Matrix<double, 12, 1>::Random() * 10.0;
+      k.b = Eigen::Matrix<double, 12, 1>::Random() * 10.0;
+      k.c = Eigen::Matrix<double, 12, 1>::Random() * 2.0;
+      if (trial % 10 == 0) k.b.setZero();  // t constant in x
+      const double xHi = 0.1 + std::abs(U(rng)) * 4.0;
+      const int n = appendConstraintRows<ForceRows>(k, limits, polygon, loads, 0.0, every.data());
+      const int m = appendConstraintRows<ForceRows>(k, limits, polygon, loads, 0.0, kept.data(), 0.0, xHi);
+      allRows += n;
+      keptRows += m;
+      for (int j = 0; j <= 50; ++j) {
+        const double x = xHi * j / 50.0;
+        const Interval a = uRange(every, n, x), b = uRange(kept, m, x);
+        worst = std::max({worst, std::abs(a.lo - b.lo) / (1.0 + std::abs(a.lo)),
+                          std::abs(a.hi - b.hi) / (1.0 + std::abs(a.hi))});
+      }
+      // Negative control: far beyond xHi a left-out facet may bound u.
+      const Interval a = uRange(every, n, 100.0 * xHi + 100.0), b = uRange(kept, m, 100.0 * xHi + 100.0);
+      if (a.lo != b.lo || a.hi != b.hi) ++differsOutside;
+    }
+  }
+  INFO("rows kept " << keptRows << " of " << allRows << ", worst difference " << worst
+                    << ", differing far outside the range in " << differsOutside << " of 800");
+  CHECK(worst < 1e-12);
+  CHECK(keptRows < allRows / 2);
+  CHECK(differsOutside > 20);
 }
