@@ -150,7 +150,8 @@ class PathPlanner {
   int writeStageRows(int i, Discretization discretization, double xHi, ConstraintRow* rows) const noexcept {
     const WheelVector loads = model_->parameters().N;
     const double xLo = std::isfinite(xHi) ? 0.0 : -xHi;
-    int count = appendConstraintRows<Quantities>(coefficients_[i], limits_, friction_, loads, 0.0, rows, xLo, xHi);
+    int count =
+        appendConstraintRows<Quantities>(coefficients_[i], limits_, friction_, loads, 0.0, rows, xLo, xHi);
     if (discretization == Discretization::kInterpolation && i + 1 < grid_.size()) {
       count += appendConstraintRows<Quantities>(coefficients_[i + 1], limits_, friction_, loads,
                                                 2.0 * grid_.delta(i), rows + count, xLo, xHi);
@@ -221,7 +222,8 @@ class PathPlanner {
     // Every row, the left-out facets too (the rest state's worst row may be one of them).
     std::vector<ConstraintRow> rows(static_cast<std::size_t>(grid_.rowsPerStage));
     for (int i = 0; i < grid_.size() && limit.kind == LimitKind::kNone; ++i) {
-      const int count = writeStageRows(i, plan_.discretization, std::numeric_limits<double>::infinity(), rows.data());
+      const int count =
+          writeStageRows(i, plan_.discretization, std::numeric_limits<double>::infinity(), rows.data());
       for (int k = 0; k < count; ++k) {
         if (rows[k].r < worst - kActiveSlack) {
           worst = rows[k].r;

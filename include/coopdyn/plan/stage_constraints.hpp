@@ -93,7 +93,8 @@ namespace detail {
 /// facets that face away from A bound u from below, in the same way; those
 /// along A (no u) bound x and are kept. keep[k] is set for each facet kept.
 inline void frictionFacetsToKeep(const FrictionPolygon& polygon, double ax, double ay, double bx, double by,
-                                 double cx, double cy, double r, double xLo, double xHi, bool* keep) noexcept {
+                                 double cx, double cy, double r, double xLo, double xHi,
+                                 bool* keep) noexcept {
   const int n = polygon.facets;
   // kind[1 + k]: +1 when facet k bounds u from above, -1 from below, 0 when its row may have no
   // u for toLine() (|p| within a band that holds every such row: such facets are kept); w[1 + k]

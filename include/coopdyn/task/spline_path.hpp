@@ -252,7 +252,8 @@ class SplinePathT {
     const Vector2& e = tangent_[k];
     const Scalar along = e.dot(c1), across = cross(e, c1);
     const Scalar half = across / (sigma + along);
-    const Scalar turn = abs(half) <= Scalar(kSmallTangent) ? Scalar(2) * smallArctangent(half) : atan2(across, along);
+    const Scalar turn =
+        abs(half) <= Scalar(kSmallTangent) ? Scalar(2) * smallArctangent(half) : atan2(across, along);
     out.theta = theta_[k] + turn;
     out.kappa = kappa;
     out.kappa_s = kappa_p * r1;
@@ -316,7 +317,8 @@ class SplinePathT {
     for (const double f : {0.25, 0.5, 0.75}) {
       const Scalar pf = a + (b - a) * Scalar(f);
       const Scalar sf = s_[k] + integrateSpeed(a, pf);
-      if (abs(hermite(k, (sf - s_[k]) / (s_[k + 1] - s_[k])) - pf) > Scalar(kArcLengthTolerance / 4) * total) smooth = false;
+      if (abs(hermite(k, (sf - s_[k]) / (s_[k + 1] - s_[k])) - pf) > Scalar(kArcLengthTolerance / 4) * total)
+        smooth = false;
     }
     p_.pop_back();
     s_.pop_back();
@@ -359,16 +361,16 @@ class SplinePathT {
   }
 
   QuinticSplineT<Scalar, 2> curve_;
-  std::vector<Scalar> chord_;      // waypoints' chord parameters
-  std::vector<Scalar> p_, s_;      // the arc-length table: parameter and arc length at each knot
-  KnotGuide<Scalar> guide_;        // the table's knot below s, in O(1)
+  std::vector<Scalar> chord_;         // waypoints' chord parameters
+  std::vector<Scalar> p_, s_;         // the arc-length table: parameter and arc length at each knot
+  KnotGuide<Scalar> guide_;           // the table's knot below s, in O(1)
   std::vector<Scalar> inverseWidth_;  // 1 / (s_k+1 - s_k)
-  std::vector<Scalar> d1_, d2_;    // dp/ds and d^2p/ds^2 at each knot
-  std::vector<Scalar> theta_;      // unwrapped tangent angle at each knot
-  std::vector<Vector2> tangent_;   // the unit tangent at each knot
-  std::vector<std::size_t> span_;  // the spline's span of each knot's interval
-  std::vector<Scalar> knotS_;      // arc length at the spline's knots
-  std::vector<Scalar> waypointS_;  // arc length at each waypoint
+  std::vector<Scalar> d1_, d2_;       // dp/ds and d^2p/ds^2 at each knot
+  std::vector<Scalar> theta_;         // unwrapped tangent angle at each knot
+  std::vector<Vector2> tangent_;      // the unit tangent at each knot
+  std::vector<std::size_t> span_;     // the spline's span of each knot's interval
+  std::vector<Scalar> knotS_;         // arc length at the spline's knots
+  std::vector<Scalar> waypointS_;     // arc length at each waypoint
 };
 
 using PathPoint = PathPointT<double>;
