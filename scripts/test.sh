@@ -1,24 +1,50 @@
 #!/usr/bin/env bash
 # Builds coopdyn with -Wall -Wextra -Wpedantic -Werror and runs the whole test
-# suite, then builds and runs it again under AddressSanitizer and
-# UndefinedBehaviorSanitizer, builds the API reference (Doxygen, warnings as
-# errors), and builds the Python package into build/pyvenv-python
-# and runs its tests (tests/python). `.ci/run` calls this script.
+# suite, builds the API reference (Doxygen, warnings as errors), installs the
+# Python package from that same build into build/pyvenv-python and runs its
+# tests (tests/python), then builds and runs the C++ suite again under
+# AddressSanitizer and UndefinedBehaviorSanitizer. `.ci/run` calls this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-COOPDYN_WITH_DOCS=1 bash scripts/install-deps.sh
+# The Python venv comes first: the Release build compiles the Python extension
+# beside the C++ suite, with that venv's nanobind and casadi (so install-deps.sh
+# need not install a second casadi). It sees Debian's numpy and matplotlib; the
+# build tools are pinned to the versions the package is tested with, toppra to
+# the one the planner is checked against (tests/python/test_plan_toppra.py).
+pyvenv=build/pyvenv-python
+COOPDYN_WITH_DOCS=1 COOPDYN_SKIP_CASADI=1 bash scripts/install-deps.sh
+[ -x "$pyvenv/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$pyvenv"
+"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check nanobind==3.1.0 scikit-build-core==1.2.0 \
+  pytest==9.2.0 mypy==2.4.1 mujoco==4.1.0 toppra==0.6.10 casadi==3.8.2
 jobs=$(nproc)
 # ccache, where installed, makes a rebuild of unchanged sources a cache hit.
 compiler_launcher=()
 command -v ccache >/dev/null && compiler_launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 echo "== build (Release, warnings as errors)"
-cmake -S . -B build/ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOOPDYN_WERROR=ON "${compiler_launcher[@]}"
+# The same options as pyproject.toml's, but with the tests, the benchmarks and
+# the command line (the pip step below reuses this build, and compiles nothing).
+release_options=(-DCMAKE_BUILD_TYPE=Release -DCOOPDYN_WERROR=ON -DCOOPDYN_BUILD_PYTHON=ON
+                 -DCOOPDYN_BUILD_TESTS=ON -DCOOPDYN_BUILD_BENCHMARKS=ON -DCOOPDYN_BUILD_APPS=ON)
+cmake -S . -B build/ci -G Ninja "${release_options[@]}" -DPython_EXECUTABLE="$PWD/$pyvenv/bin/python" \
+      "${compiler_launcher[@]}"
 cmake --build build/ci -j "$jobs"
 ctest --test-dir build/ci --output-on-failure -j "$jobs"
 
 echo "== API reference (Doxygen; any warning fails)"
 cmake --build build/ci --target docs
+
+echo "== Python package (pip install . from build/ci, pytest tests/python)"
+# pip builds the wheel in build/ci, where the extension is already built: its
+# CMake options are those of build/ci, so nothing is reconfigured away or
+# compiled again. pytest's exit 5 ("no tests collected") is not a failure.
+pip_settings=()
+for option in "${release_options[@]:1}"; do pip_settings+=(--config-settings=cmake.define."${option#-D}"); done
+"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation \
+  --config-settings=build-dir=build/ci "${pip_settings[@]}" .
+status=0
+"$pyvenv/bin/python" -m pytest -q tests/python || status=$?
+if [ "$status" -ne 0 ] && [ "$status" -ne 5 ]; then exit "$status"; fi
 
 echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
 # Without CasADi: libcasadi is not instrumented, and its process-lifetime
@@ -28,18 +54,3 @@ cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOOPDY
 cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE no_sanitize
-
-echo "== Python package (pip install ., pytest tests/python)"
-# The venv sees Debian's numpy and matplotlib; the build tools are pinned to the
-# versions the package is tested with, toppra to the one the planner is checked against
-# (tests/python/test_plan_toppra.py). pytest's exit 5 ("no tests collected")
-# is not a failure; any other non-zero exit is.
-pyvenv=build/pyvenv-python
-[ -x "$pyvenv/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$pyvenv"
-"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check nanobind==3.1.0 scikit-build-core==1.2.0 \
-  pytest==9.2.0 mypy==2.4.1 mujoco==4.1.0 toppra==0.6.10 casadi==3.8.2
-launcher=(); command -v ccache >/dev/null && launcher=(--config-settings=cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
-"$pyvenv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation "${launcher[@]}" .
-status=0
-"$pyvenv/bin/python" -m pytest -q tests/python || status=$?
-if [ "$status" -ne 0 ] && [ "$status" -ne 5 ]; then exit "$status"; fi

@@ -6,7 +6,8 @@ coopdyn_add_test(test_control SOURCES
 
 # Its own executable: it redefines eigen_assert (see the file).
 coopdyn_add_test(test_control_allocation SOURCES
-  test_control_allocation.cpp)
+  test_control_allocation.cpp
+  ALLOCATION_CHECK)
 
 # Closed loop against the CVODE simulation (the compiled part, when built).
 if(TARGET coopdyn::integrator)

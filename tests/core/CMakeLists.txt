@@ -9,4 +9,4 @@ coopdyn_add_test(test_core SOURCES
   test_sin_cos.cpp)
 
 # Its own executable: it redefines eigen_assert (see the file).
-coopdyn_add_test(test_allocation SOURCES test_allocation.cpp)
+coopdyn_add_test(test_allocation SOURCES test_allocation.cpp ALLOCATION_CHECK)

@@ -9,4 +9,5 @@ coopdyn_add_test(test_pinned SOURCES
   test_pinned_model_instantiation.cpp)
 
 # Its own executable: it redefines eigen_assert (support/no_malloc.hpp).
-coopdyn_add_test(test_pinned_allocation SOURCES test_pinned_no_malloc.cpp test_pinned_model_no_malloc.cpp)
+coopdyn_add_test(test_pinned_allocation SOURCES test_pinned_no_malloc.cpp test_pinned_model_no_malloc.cpp
+                 ALLOCATION_CHECK)

@@ -4,9 +4,6 @@ coopdyn_add_test(test_plan SOURCES
   test_planner.cpp
   LABELS plan)
 
-# Its own executable: it replaces the global operator new. Not built with the
-# sanitizers: AddressSanitizer replaces the global allocation functions itself,
-# and memory one of them allocates is freed by the other (alloc-dealloc-mismatch).
-if(NOT COOPDYN_SANITIZE)
-  coopdyn_add_test(test_plan_allocation SOURCES test_plan_allocation.cpp LABELS plan)
-endif()
+# Its own executable: it replaces the global operator new (which
+# AddressSanitizer replaces too: another reason it is not built with the sanitizers).
+coopdyn_add_test(test_plan_allocation SOURCES test_plan_allocation.cpp LABELS plan ALLOCATION_CHECK)

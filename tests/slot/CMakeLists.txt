@@ -5,4 +5,4 @@ coopdyn_add_test(test_slot SOURCES
   test_slot_tasks.cpp)
 
 # Its own executable: it redefines eigen_assert (support/no_malloc.hpp).
-coopdyn_add_test(test_slot_allocation SOURCES test_slot_no_malloc.cpp)
+coopdyn_add_test(test_slot_allocation SOURCES test_slot_no_malloc.cpp ALLOCATION_CHECK)
