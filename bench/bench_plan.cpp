@@ -129,7 +129,7 @@ void registerPlan() {
       s += 0.618 * L;
       if (s > L) s -= L;
       const coopdyn::PathPoint pt = path.evaluate(s);
-      benchmark::DoNotOptimize(pt.kappa_ss);
+      benchmark::DoNotOptimize(pt);  // the whole point: a field left unread would not be computed
     }
   });
   benchmark::RegisterBenchmark("spline/curve_evaluate", [](benchmark::State& st) {
@@ -140,7 +140,7 @@ void registerPlan() {
       u += 0.618;
       if (u > 1.0) u -= 1.0;
       const coopdyn::SplineDerivativesT<double, 2> d = curve.evaluate(a + u * range);
-      benchmark::DoNotOptimize(d(0, 4));
+      benchmark::DoNotOptimize(d);
     }
   });
   benchmark::RegisterBenchmark("spline/paper_inverse_dynamics", [](benchmark::State& st) {
@@ -160,7 +160,7 @@ void registerPlan() {
       s += 0.618 * L;
       if (s > L) s -= L;
       const coopdyn::plan::WheelPathPoint pt = taskPath().at(s);
-      benchmark::DoNotOptimize(pt.d2qN_ds2(0));
+      benchmark::DoNotOptimize(pt);
     }
   });
 }

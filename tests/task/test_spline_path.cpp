@@ -1,6 +1,7 @@
 // The path through waypoints (spline_path.hpp, quintic_spline.hpp): the
 // power-form evaluation against Eigen's own B-spline evaluation, a path
-// point against the closed forms of Eigen's derivatives, interpolation
+// point against the closed forms of Eigen's derivatives, theta against atan2 of
+// the tangent to a few roundings, interpolation
 // of the waypoints, the arc length against an independent chord sum of Eigen's
 // spline, theta, kappa, kappa', kappa'' against central differences, C4
 // continuity across the knots (with a negative control: the fifth derivative
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -112,6 +114,33 @@ TEST_CASE("a path point equals the closed forms of Eigen's own spline derivative
   INFO("position " << worst[0] << ", theta " << worst[1] << ", kappa " << worst[2] << ", kappa_s " << worst[3]
                    << ", kappa_ss " << worst[4]);
   for (int k = 0; k < 5; ++k) CHECK(worst[k] < 1e-11);
+}
+
+TEST_CASE("theta is the tangent's atan2 to a few roundings, on gentle and on tight turns", "[path]") {
+  // evaluate() takes theta as the interval's reference angle plus a short arctangent series of
+  // the turn from it (atan2 beyond the series' range); std::atan2 of the same tangent, from the
+  // power form at the same parameter, is the reference. The hairpin (waypoints 0.1 m apart on a
+  // 0.3 m radius, half a turn) turns by 0.25 rad between its table's knots.
+  Eigen::Matrix2Xd hairpin(2, 10);
+  for (int k = 0; k < 10; ++k) {
+    hairpin(0, k) = 0.3 * std::sin(EIGEN_PI * k / 9.0);
+    hairpin(1, k) = -0.3 * std::cos(EIGEN_PI * k / 9.0);
+  }
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const Eigen::Matrix2Xd& w : {route(), hairpin}) {
+    const SplinePath path(w);
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      const double s = path.length() * (1.02 * u01(rng) - 0.01);  // a little beyond both ends too
+      const PathPoint point = path.evaluate(s);
+      const Eigen::Vector2d c1 = path.curve().evaluate(path.parameterAt(s)).col(1);
+      const double error = std::remainder(point.theta - std::atan2(c1(1), c1(0)), 2.0 * EIGEN_PI);
+      worst = std::max(worst, std::abs(error) / (1.0 + std::abs(point.theta)));
+    }
+    INFO(path.tableSize() << " knots, worst theta error " << worst << " (1 + |theta|)");
+    CHECK(worst < 8 * std::numeric_limits<double>::epsilon());
+  }
 }
 
 TEST_CASE("the path passes through every waypoint, at s = 0 and s = L at the ends", "[path]") {

@@ -13,9 +13,11 @@
 /// Eigen fits the spline (knots, control points: the linear algebra). For
 /// evaluation each knot span is converted once, at construction, to its
 /// Taylor polynomial in p about the span's start (from Eigen's own
-/// derivatives there), which is the same polynomial, and is then evaluated
-/// by Horner's rule: no allocation, no exception, no division, about a tenth of the cost of Eigen's general
-/// B-spline basis recursion at every call. The tests compare the two.
+/// derivatives there), which is the same polynomial, and it and its four
+/// derivatives are evaluated as polynomials with their own coefficients
+/// (Estrin's scheme): no allocation, no exception, no division, a small
+/// fraction of the cost of Eigen's general B-spline basis recursion at every
+/// call. The tests compare the two.
 ///
 /// Fewer than 6 points: the degree-(n-1) interpolating polynomial (Eigen, a
 /// single span) is sampled at 6 parameters and refitted with degree 5, which
@@ -107,11 +109,20 @@ class QuinticSplineT {
     for (std::size_t j = 0; j < spans; ++j) {
       // Eigen picks the span to the right of a knot, so these are the derivatives of span j at its start.
       const Eigen::Matrix<Scalar, Dim, kDegree + 1> d = spline_.template derivatives<kDegree>(starts_[j]);
+      Coefficients& c = coefficients_[j];
       Scalar scale(1);
       for (int k = 0; k <= kDegree; ++k) {
-        coefficients_[j].col(k) = d.col(k) * scale;  // a_k = c^(k)(start) / k!, in p: d/dp = (1/range) d/du
+        c.col(kValue + k) = d.col(k) * scale;  // a_k = c^(k)(start) / k!, in p: d/dp = (1/range) d/du
         scale /= range_ * Scalar(k + 1);
       }
+      // The m-th derivative's Taylor coefficients: a_k k! / (k - m)!, k = m .. 5.
+      for (int k = 1; k <= kDegree; ++k) c.col(kDerivative1 + k - 1) = Scalar(k) * c.col(kValue + k);
+      for (int k = 2; k <= kDegree; ++k)
+        c.col(kDerivative2 + k - 2) = Scalar(k * (k - 1)) * c.col(kValue + k);
+      for (int k = 3; k <= kDegree; ++k)
+        c.col(kDerivative3 + k - 3) = Scalar(k * (k - 1) * (k - 2)) * c.col(kValue + k);
+      for (int k = 4; k <= kDegree; ++k)
+        c.col(kDerivative4 + k - 4) = Scalar(k * (k - 1) * (k - 2) * (k - 3)) * c.col(kValue + k);
     }
   }
 
@@ -122,37 +133,43 @@ class QuinticSplineT {
   /// one evaluate(p) picks), continued beyond the span's ends: a caller that
   /// knows the span saves the search.
   SplineDerivativesT<Scalar, Dim> evaluate(const Scalar& p, std::size_t j) const noexcept {
-    const Scalar t = p - pStarts_[j];
-    const Eigen::Matrix<Scalar, Dim, kDegree + 1>& a = coefficients_[j];
-    // Horner for the value and the derivatives in t = p - p_j: no division.
     SplineDerivativesT<Scalar, Dim> out;
-    Point b0 = a.col(5), b1 = Scalar(5) * a.col(5), b2 = Scalar(20) * a.col(5), b3 = Scalar(60) * a.col(5);
-    b0 = a.col(4) + t * b0;
-    b1 = Scalar(4) * a.col(4) + t * b1;
-    b2 = Scalar(12) * a.col(4) + t * b2;
-    b3 = Scalar(24) * a.col(4) + t * b3;
-    out.col(4) = Scalar(24) * a.col(4) + Scalar(120) * t * a.col(5);
-    b0 = a.col(3) + t * b0;
-    b1 = Scalar(3) * a.col(3) + t * b1;
-    b2 = Scalar(6) * a.col(3) + t * b2;
-    out.col(3) = Scalar(6) * a.col(3) + t * b3;
-    b0 = a.col(2) + t * b0;
-    b1 = Scalar(2) * a.col(2) + t * b1;
-    out.col(2) = Scalar(2) * a.col(2) + t * b2;
-    b0 = a.col(1) + t * b0;
-    out.col(1) = a.col(1) + t * b1;
-    out.col(0) = a.col(0) + t * b0;
+    for (int i = 0; i < Dim; ++i) {
+      Scalar c[kDegree];
+      evaluateComponent(p, j, i, c);
+      for (int m = 0; m < kDegree; ++m) out(i, m) = c[m];
+    }
     return out;
+  }
+
+  /// Component i (0 .. Dim - 1) of the value and of the first four
+  /// derivatives at p on the polynomial of span j: out[m] is the m-th
+  /// derivative. In scalars, for a caller that works in scalars.
+  void evaluateComponent(const Scalar& p, std::size_t j, int i, Scalar* out) const noexcept {
+    const Scalar t = p - pStarts_[j];
+    const Coefficients& a = coefficients_[j];
+    // The value and each derivative on its own coefficients in t = p - p_j (no multiplication by
+    // a constant, no division), in Estrin's scheme: pairs a + b t, combined with t^2 and t^4, so
+    // that the longest chain is three multiply-adds, not Horner's five.
+    const Scalar t2 = t * t, t4 = t2 * t2;
+    const auto c = [&a, i](int column) { return a(i, column); };
+    out[0] = (c(kValue) + t * c(kValue + 1)) + t2 * (c(kValue + 2) + t * c(kValue + 3)) +
+             t4 * (c(kValue + 4) + t * c(kValue + 5));
+    out[1] = (c(kDerivative1) + t * c(kDerivative1 + 1)) +
+             t2 * (c(kDerivative1 + 2) + t * c(kDerivative1 + 3)) + t4 * c(kDerivative1 + 4);
+    out[2] =
+        (c(kDerivative2) + t * c(kDerivative2 + 1)) + t2 * (c(kDerivative2 + 2) + t * c(kDerivative2 + 3));
+    out[3] = (c(kDerivative3) + t * c(kDerivative3 + 1)) + t2 * c(kDerivative3 + 2);
+    out[4] = c(kDerivative4) + t * c(kDerivative4 + 1);
   }
 
   /// The first derivative only (d y / d p).
   Point firstDerivative(const Scalar& p) const noexcept {
     const std::size_t j = span(p);
     const Scalar t = p - pStarts_[j];
-    const Eigen::Matrix<Scalar, Dim, kDegree + 1>& a = coefficients_[j];
-    return a.col(1) +
-           t * (Scalar(2) * a.col(2) +
-                t * (Scalar(3) * a.col(3) + t * (Scalar(4) * a.col(4) + t * Scalar(5) * a.col(5))));
+    const Coefficients& a = coefficients_[j];
+    constexpr int d = kDerivative1;
+    return a.col(d) + t * (a.col(d + 1) + t * (a.col(d + 2) + t * (a.col(d + 3) + t * a.col(d + 4))));
   }
 
   /// The span whose polynomial evaluate(p) uses: the last knot at or below
@@ -185,9 +202,12 @@ class QuinticSplineT {
   Scalar p0_ = Scalar(0), range_ = Scalar(1);
   std::vector<Scalar> starts_;   // distinct knots in u
   std::vector<Scalar> pStarts_;  // the same in p
-  std::vector<Eigen::Matrix<Scalar, Dim, kDegree + 1>,
-              Eigen::aligned_allocator<Eigen::Matrix<Scalar, Dim, kDegree + 1>>>
-      coefficients_;
+  // Each span's Taylor coefficients in t = p - p_j: the value's 6 from column kValue, then those
+  // of its first to fourth derivatives (5, 4, 3 and 2 columns), so that evaluation multiplies by
+  // no constant.
+  static constexpr int kValue = 0, kDerivative1 = 6, kDerivative2 = 11, kDerivative3 = 15, kDerivative4 = 18;
+  using Coefficients = Eigen::Matrix<Scalar, Dim, 20>;
+  std::vector<Coefficients, Eigen::aligned_allocator<Coefficients>> coefficients_;
 };
 
 }  // namespace coopdyn

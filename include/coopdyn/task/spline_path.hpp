@@ -12,7 +12,7 @@
 /// Arc length: s(p) = int |dc/dp| dp is tabulated at knots with p, dp/ds
 /// and d^2p/ds^2 there (every spline knot, and each span halved until one
 /// 6-point Gauss-Legendre pass agrees with two over its halves to
-/// 16 eps (1 + L), the tangent turns by at most 0.5 rad between knots, and
+/// 16 eps (1 + L), the tangent turns by at most 0.25 rad between knots, and
 /// the quintic Hermite interpolant of p(s) between two knots is within
 /// kArcLengthTolerance L / 4 of p at a quarter, half and three quarters of
 /// the interval). p(s) is that Hermite interpolant, C2 across knots. The
@@ -27,6 +27,7 @@
 /// throws. Outside [0, L] the end spans' polynomials continue.
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -107,10 +108,23 @@ class SplinePathT {
     chord_.assign(chord.data(), chord.data() + n);
     tabulate();
     guide_ = KnotGuide<Scalar>(s_, s_.size());
-    inverseWidth_.resize(s_.size());
-    for (std::size_t k = 0; k + 1 < s_.size(); ++k) inverseWidth_[k] = Scalar(1) / (s_[k + 1] - s_[k]);
-    span_.resize(p_.size());
-    for (std::size_t k = 0; k < p_.size(); ++k) span_[k] = curve_.span(p_[k]);
+    intervals_.resize(s_.size());
+    for (std::size_t k = 0; k < s_.size(); ++k) {
+      // The last entry serves s beyond L: its reference direction is the end knot's.
+      Interval& in = intervals_[k];
+      in.s = s_[k];
+      in.span = curve_.span(p_[k]);
+      Scalar pReference = p_[k];
+      if (k + 1 < s_.size()) {
+        in.inverseWidth = Scalar(1) / (s_[k + 1] - s_[k]);
+        in.hermite = hermiteCoefficients(k);
+        pReference = hermite(k, Scalar(0.5));
+      }
+      in.theta = tangentAngle(pReference, theta_[k]);
+      const Vector2 e = unitTangent(pReference);
+      in.ex = e(0);
+      in.ey = e(1);
+    }
     waypointS_.resize(static_cast<std::size_t>(n));
     for (Eigen::Index k = 0; k < n; ++k) waypointS_[static_cast<std::size_t>(k)] = arcLengthAt(chord(k));
   }
@@ -185,7 +199,10 @@ class SplinePathT {
   Scalar parameterAt(const Scalar& s, std::size_t* k) const noexcept {
     using std::abs;
     *k = guide_.lastAtOrBelow(s_, s);
-    if (s >= s_.front() && *k + 1 < s_.size()) return hermite(*k, (s - s_[*k]) * inverseWidth_[*k]);
+    if (s >= s_.front() && *k + 1 < s_.size()) {
+      const Interval& in = intervals_[*k];
+      return polynomial(in.hermite, (s - in.s) * in.inverseWidth);
+    }
     const Scalar pk = p_[*k], sk = s_[*k];
     Scalar p = pk + (s - sk) / speed(pk);
     const Scalar tol = Scalar(4 * eps()) * (abs(p) + p_.back());
@@ -200,16 +217,29 @@ class SplinePathT {
   // The quintic Hermite interpolant of p(s) on [s_k, s_k+1] from p, dp/ds, d^2p/ds^2 at both ends,
   // at t = (s - s_k) / (s_k+1 - s_k).
   Scalar hermite(std::size_t k, const Scalar& t) const noexcept {
+    return polynomial(hermiteCoefficients(k), t);
+  }
+
+  // That interpolant's coefficients in t, a_0 .. a_5: the Hermite basis expanded, with the
+  // difference p_k+1 - p_k (not p_k+1 itself) so that no large term cancels.
+  using HermiteCoefficients = std::array<Scalar, 6>;
+  HermiteCoefficients hermiteCoefficients(std::size_t k) const noexcept {
     const Scalar h = s_[k + 1] - s_[k];
-    const Scalar t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
-    const Scalar H0 = Scalar(1) - Scalar(10) * t3 + Scalar(15) * t4 - Scalar(6) * t5;
-    const Scalar H1 = t - Scalar(6) * t3 + Scalar(8) * t4 - Scalar(3) * t5;
-    const Scalar H2 = (t2 - Scalar(3) * t3 + Scalar(3) * t4 - t5) / Scalar(2);
-    const Scalar H3 = (t3 - Scalar(2) * t4 + t5) / Scalar(2);
-    const Scalar H4 = -Scalar(4) * t3 + Scalar(7) * t4 - Scalar(3) * t5;
-    const Scalar H5 = Scalar(10) * t3 - Scalar(15) * t4 + Scalar(6) * t5;
-    return p_[k] * H0 + h * d1_[k] * H1 + h * h * d2_[k] * H2 + p_[k + 1] * H5 + h * d1_[k + 1] * H4 +
-           h * h * d2_[k + 1] * H3;
+    const Scalar dp = p_[k + 1] - p_[k], v0 = h * d1_[k], v1 = h * d1_[k + 1];
+    const Scalar a0 = h * h * d2_[k], a1 = h * h * d2_[k + 1];
+    return {p_[k],
+            v0,
+            a0 / Scalar(2),
+            Scalar(10) * dp - Scalar(6) * v0 - Scalar(4) * v1 - Scalar(1.5) * a0 + a1 / Scalar(2),
+            Scalar(-15) * dp + Scalar(8) * v0 + Scalar(7) * v1 + Scalar(1.5) * a0 - a1,
+            Scalar(6) * dp - Scalar(3) * v0 - Scalar(3) * v1 - a0 / Scalar(2) + a1 / Scalar(2)};
+  }
+
+  // a_0 + a_1 t + ... + a_5 t^5 in Estrin's scheme (a chain of three multiply-adds, not five:
+  // evaluate() waits on this value).
+  static Scalar polynomial(const HermiteCoefficients& a, const Scalar& t) noexcept {
+    const Scalar t2 = t * t;
+    return (a[0] + t * a[1]) + t2 * ((a[2] + t * a[3]) + t2 * (a[4] + t * a[5]));
   }
 
   // dp/ds and d^2p/ds^2 at p: 1/sigma and -sigma_p / sigma^3.
@@ -226,53 +256,54 @@ class SplinePathT {
     using std::sqrt;
     // The table's interval lies in one span (every spline knot is a table knot), so it names the span;
     // p is within rounding of the interval.
-    const SplineDerivativesT<Scalar, 2> d = curve_.evaluate(p, span_[k]);
-    const auto cross = [](const Vector2& a, const Vector2& b) { return a(0) * b(1) - a(1) * b(0); };
-    const Vector2 c1 = d.col(1), c2 = d.col(2), c3 = d.col(3), c4 = d.col(4);
-    const Scalar sq = c1.squaredNorm(), sigma = sqrt(sq);
-    const Scalar X2 = cross(c1, c2), X3 = cross(c1, c3), X3p = cross(c2, c3) + cross(c1, c4);
-    const Scalar D2 = c1.dot(c2), D2p = c2.squaredNorm() + c1.dot(c3);
-    // One division: the powers of 1/sigma (the same to rounding as dividing by each power).
-    const Scalar r1 = Scalar(1) / sigma, r2 = r1 * r1, r3 = r2 * r1, r4 = r2 * r2, r5 = r3 * r2;
-    const Scalar sigma_p = D2 * r1;
-    // kappa = X2 / sigma^3 and its p-derivatives; then d/ds = (1/sigma) d/dp.
-    const Scalar kappa = X2 * r3;
-    const Scalar kappa_p = X3 * r3 - Scalar(3) * X2 * D2 * r5;
-    const Scalar kappa_pp =
-        X3p * r3 - Scalar(3) * X3 * sigma_p * r4 -
-        Scalar(3) * ((X3 * D2 + X2 * D2p) * r5 - Scalar(5) * X2 * D2 * sigma_p * (r5 * r1));
+    const Interval& in = intervals_[k];
+    Scalar cx[5], cy[5];  // x_M and y_M and their first four p-derivatives
+    curve_.evaluateComponent(p, in.span, 0, cx);
+    curve_.evaluateComponent(p, in.span, 1, cy);
+    const Scalar x1 = cx[1], y1 = cy[1], x2 = cx[2], y2 = cy[2], x3 = cx[3], y3 = cy[3];
+    const Scalar x4 = cx[4], y4 = cy[4];
+    // With c_m the m-th p-derivative of the curve: sigma = |c_1|, X2 = c_1 x c_2, X3 = c_1 x c_3
+    // and its p-derivative X3p, D2 = c_1 . c_2 and its p-derivative D2p.
+    const Scalar sq = x1 * x1 + y1 * y1, r2 = Scalar(1) / sq, sigma = sqrt(sq);
+    const Scalar X2 = x1 * y2 - y1 * x2, X3 = x1 * y3 - y1 * x3;
+    const Scalar X3p = (x2 * y3 - y2 * x3) + (x1 * y4 - y1 * x4);
+    const Scalar D2 = x1 * x2 + y1 * y2, D2p = (x2 * x2 + y2 * y2) + (x1 * x3 + y1 * y3);
+    // The powers ri = sigma^-i from one division and the square root.
+    const Scalar r1 = sigma * r2, r3 = r2 * r1, r4 = r2 * r2, r5 = r4 * r1;
+    // kappa = X2 / sigma^3 and d/ds = (1/sigma) d/dp, with g = sigma_p / sigma = D2 / sigma^2:
+    // kappa_s = (X3 - 3 X2 g) / sigma^4,
+    // kappa_ss = (X3p - 7 X3 g + X2 (18 g^2 - 3 D2p / sigma^2)) / sigma^5.
+    const Scalar g = D2 * r2;
     PathPointT<Scalar> out;
     out.s = s;
-    out.x = d(0, 0);
-    out.y = d(1, 0);
-    // theta on the knot's branch: theta_k plus the turn from the knot's unit tangent e_k, in
-    // practice at most 0.5 rad (the tangent turns by at most that between knots), so that
-    // tan(turn / 2) = across / (sigma + along) is at most tan(0.25) and the arctangent's series
-    // is short; atan2 for a larger turn.
-    const Vector2& e = tangent_[k];
-    const Scalar along = e.dot(c1), across = cross(e, c1);
-    const Scalar half = across / (sigma + along);
+    out.x = cx[0];
+    out.y = cy[0];
+    // theta: the interval's reference angle (the tangent's at its middle) plus the turn from that
+    // direction e, which is at most 0.125 rad in practice (the tangent turns by at most 0.25 rad
+    // between knots), so that z = tan(turn) = across / along is at most tan(0.125) and the
+    // arctangent's series is short; atan2 for a larger turn.
+    const Scalar along = in.ex * x1 + in.ey * y1, across = in.ex * y1 - in.ey * x1;
     const Scalar turn =
-        abs(half) <= Scalar(kSmallTangent) ? Scalar(2) * smallArctangent(half) : atan2(across, along);
-    out.theta = theta_[k] + turn;
-    out.kappa = kappa;
-    out.kappa_s = kappa_p * r1;
-    out.kappa_ss = kappa_pp * r2 - kappa_p * sigma_p * r3;
+        abs(across) <= Scalar(kSmallTangent) * along ? smallArctangent(across / along) : atan2(across, along);
+    out.theta = in.theta + turn;
+    out.kappa = X2 * r3;
+    out.kappa_s = (X3 - Scalar(3) * X2 * g) * r4;
+    out.kappa_ss = (X3p - Scalar(7) * X3 * g + X2 * (Scalar(18) * g * g - Scalar(3) * D2p * r2)) * r5;
     return out;
   }
 
-  // The bound on |z| below which smallArctangent is exact: tan(0.25), rounded up.
-  static constexpr double kSmallTangent = 0.2554;
+  // The bound on |z| below which smallArctangent is exact: tan(0.125), rounded up.
+  static constexpr double kSmallTangent = 0.1257;
 
-  // atan(z) for |z| <= kSmallTangent: its alternating series to z^29, whose remainder (below
-  // the next term, 0.2554^31 / 31 = 1.3e-20) is far below the rounding of the result. The
-  // series in z^4, the even and the odd terms apart: two chains of 8 and 7 steps, not one of 15.
+  // atan(z) for |z| <= kSmallTangent: its alternating series to z^17, whose remainder (below
+  // the next term, relative to z at most 0.1257^18 / 19 = 3.3e-18) is far below the rounding of
+  // the result. The series in z^4, the even and the odd terms apart: two chains of 5 and 4 steps.
   static Scalar smallArctangent(const Scalar& z) noexcept {
     const Scalar z2 = z * z, z4 = z2 * z2;
     Scalar even(0), odd(0);  // sum of z^(4j) / (4j + 1) and of -z^(4j) / (4j + 3)
-    for (int j = 7; j >= 0; --j) {
+    for (int j = 4; j >= 0; --j) {
       even = Scalar(1.0 / (4 * j + 1)) + z4 * even;
-      if (j < 7) odd = Scalar(-1.0 / (4 * j + 3)) + z4 * odd;
+      if (j < 4) odd = Scalar(-1.0 / (4 * j + 3)) + z4 * odd;
     }
     return z * (even + z2 * odd);
   }
@@ -287,7 +318,6 @@ class SplinePathT {
     d2_.assign(1, r0.second);
     theta_.assign(1, tangentAngle(knots.front(), Scalar(0)));
     knotS_.assign(1, Scalar(0));
-    tangent_.assign(1, unitTangent(knots.front()));
     // An estimate of L for the tolerance: the chord length is a lower bound.
     const Scalar total = knots.back() - knots.front();
     for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
@@ -305,7 +335,7 @@ class SplinePathT {
     const Scalar whole = integrateSpeed(a, b), left = integrateSpeed(a, m), right = integrateSpeed(m, b);
     const Scalar theta_b = tangentAngle(b, theta_.back());
     const bool accurate = abs(whole - left - right) <= Scalar(16 * eps()) * (Scalar(1) + total);
-    const bool gentle = abs(theta_b - theta_.back()) <= Scalar(0.5);
+    const bool gentle = abs(theta_b - theta_.back()) <= Scalar(0.25);
     // The Hermite interpolant of p(s) over [a, b] against p at three inner points.
     const std::pair<Scalar, Scalar> rb = parameterRates(b);
     p_.push_back(b);
@@ -339,7 +369,6 @@ class SplinePathT {
     d1_.push_back(rb.first);
     d2_.push_back(rb.second);
     theta_.push_back(theta_b);
-    tangent_.push_back(unitTangent(b));
   }
 
   Vector2 unitTangent(const Scalar& p) const { return curve_.firstDerivative(p).normalized(); }
@@ -361,16 +390,23 @@ class SplinePathT {
   }
 
   QuinticSplineT<Scalar, 2> curve_;
-  std::vector<Scalar> chord_;         // waypoints' chord parameters
-  std::vector<Scalar> p_, s_;         // the arc-length table: parameter and arc length at each knot
-  KnotGuide<Scalar> guide_;           // the table's knot below s, in O(1)
-  std::vector<Scalar> inverseWidth_;  // 1 / (s_k+1 - s_k)
-  std::vector<Scalar> d1_, d2_;       // dp/ds and d^2p/ds^2 at each knot
-  std::vector<Scalar> theta_;         // unwrapped tangent angle at each knot
-  std::vector<Vector2> tangent_;      // the unit tangent at each knot
-  std::vector<std::size_t> span_;     // the spline's span of each knot's interval
-  std::vector<Scalar> knotS_;         // arc length at the spline's knots
-  std::vector<Scalar> waypointS_;     // arc length at each waypoint
+  std::vector<Scalar> chord_;  // waypoints' chord parameters
+  std::vector<Scalar> p_, s_;  // the arc-length table: parameter and arc length at each knot
+  KnotGuide<Scalar> guide_;    // the table's knot below s, in O(1)
+  // What evaluate() reads for the table's interval [s_k, s_k+1], together.
+  struct Interval {
+    Scalar s = Scalar(0);                   // s_k
+    Scalar inverseWidth = Scalar(0);        // 1 / (s_k+1 - s_k)
+    HermiteCoefficients hermite{};          // p(s) on the interval, in t = (s - s_k) / (s_k+1 - s_k)
+    Scalar theta = Scalar(0);               // the tangent angle at the interval's middle, on theta_k's branch
+    Scalar ex = Scalar(0), ey = Scalar(0);  // the unit tangent there
+    std::size_t span = 0;                   // the spline's span that holds the interval
+  };
+  std::vector<Interval> intervals_;
+  std::vector<Scalar> d1_, d2_;    // dp/ds and d^2p/ds^2 at each knot
+  std::vector<Scalar> theta_;      // unwrapped tangent angle at each knot
+  std::vector<Scalar> knotS_;      // arc length at the spline's knots
+  std::vector<Scalar> waypointS_;  // arc length at each waypoint
 };
 
 using PathPoint = PathPointT<double>;
