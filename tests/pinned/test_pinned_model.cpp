@@ -255,11 +255,11 @@ TEST_CASE("K nu_dot + h from K's nonzero entries is the dense product, to the la
       CHECK(K(z[1], z[0]) == 0.0);
     }
     const WheelVector dense = K * nu_dot + h;
-    CHECK(pinned::robotDynamicForces(K, nu_dot, h) == dense);
+    CHECK(robotDynamicForces(K, nu_dot, h) == dense);
     // Negative control: a coupling the function does not read changes the dense product.
     WheelMatrix coupled = K;
     coupled(0, 1) = 1.0;
-    CHECK(pinned::robotDynamicForces(coupled, nu_dot, h) != WheelVector(coupled * nu_dot + h));
+    CHECK(robotDynamicForces(coupled, nu_dot, h) != WheelVector(coupled * nu_dot + h));
   }
 }
 

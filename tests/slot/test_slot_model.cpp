@@ -275,6 +275,28 @@ TEMPLATE_TEST_CASE("slot: Y theta = tau, and Y depends on the geometry only", "[
   CHECK(worst_coriolis <= tol);
 }
 
+TEST_CASE("slot: K is zero where robotDynamicForces() does not read it, so it is the dense product",
+          "[slot][model]") {
+  // inverseDynamics() forms K nu_dot + h by robotDynamicForces(), which reads K's speeds block and
+  // yaw diagonal only (core/robot_dynamic_forces.hpp); its equality with the dense product, bit for
+  // bit, holds when the rest of K is zero, also at the perpendicular configurations.
+  coopdyn_test::RandomModel rnd(1630);
+  for (int sample = 0; sample < coopdyn_test::kSamples; ++sample) {
+    SlotMotion m = randomSlotMotion(rnd);
+    if (sample % 4 == 0) m.q(kBeta1) = m.q(kPhi) + M_PI / 2;
+    const slot::SlotModel model(m.p);
+    const slot::SlotState st = model.at(m.q, m.u);
+    const WheelMatrix& K = st.robotInertia();
+    const int zeros[5][2] = {{0, 1}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& z : zeros) {
+      CHECK(K(z[0], z[1]) == 0.0);
+      CHECK(K(z[1], z[0]) == 0.0);
+    }
+    const WheelVector nu_dot = robotVelocities(m.p, m.a), h = robotVelocities(m.p, m.u);
+    CHECK(robotDynamicForces(K, nu_dot, h) == WheelVector(K * nu_dot + h));
+  }
+}
+
 TEST_CASE("slot: M_N is symmetric positive definite, bounded below, and M_N_dot - 2 C_N is skew",
           "[slot][inertia]") {
   coopdyn_test::RandomModel rnd(1616);

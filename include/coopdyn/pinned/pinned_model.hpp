@@ -252,7 +252,7 @@ class PinnedStateT {
                                                     const Options& options = Options()) const
       noexcept(kNoThrow) {
     const WheelVectorT<Scalar> nu_dot = model_->robotVelocities(qN_ddot);
-    const WheelVectorT<Scalar> f = pinned::robotDynamicForces(K_, nu_dot, h_);
+    const WheelVectorT<Scalar> f = coopdyn::robotDynamicForces(K_, nu_dot, h_);
     return TorqueFamilyT<Scalar>{model_->wheelForces(f) + resistanceTorque(options), internalForceTorque(),
                                  perpendicular_};
   }

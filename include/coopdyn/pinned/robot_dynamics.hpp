@@ -33,6 +33,7 @@
 
 #include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_dynamic_forces.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
@@ -108,22 +109,6 @@ COOPDYN_INLINE WheelMatrixT<Scalar> robotInertia(const RobotInertiasT<Scalar>& k
   K(0, 2) = K(2, 0) = k.beamHalf * t.cosDelta - k.beamTurn * t.s1 * t.s2;
   K(1, 1) = K(3, 3) = k.yaw;
   return K;
-}
-
-/// K nu_dot + h (4: N, N m, N, N m): the robot-space forces of the
-/// accelerations nu_dot, with K of robotInertia() read only where it is not
-/// zero (the speeds' 2x2 block and the yaw diagonal). A dense 4x4 product
-/// would have K formed in memory and read back as packets; written out, the
-/// ten zeros are neither stored nor multiplied, and each sum keeps the order
-/// of the dense product's nonzero terms.
-template <typename Scalar, typename Derived>
-COOPDYN_INLINE WheelVectorT<Scalar> robotDynamicForces(const WheelMatrixT<Scalar>& K,
-                                                       const Eigen::MatrixBase<Derived>& nu_dot,
-                                                       const WheelVectorT<Scalar>& h) {
-  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 4);
-  const Scalar a0 = nu_dot(0), a1 = nu_dot(1), a2 = nu_dot(2), a3 = nu_dot(3);
-  return WheelVectorT<Scalar>((K(0, 0) * a0 + K(0, 2) * a2) + h(0), K(1, 1) * a1 + h(1),
-                              (K(2, 0) * a0 + K(2, 2) * a2) + h(2), K(3, 3) * a3 + h(3));
 }
 
 /// h(q, nu) (4: N, N m, N, N m): the velocity-product forces in robot

@@ -32,6 +32,7 @@
 #include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/model_base.hpp"
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_dynamic_forces.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/sin_cos.hpp"
@@ -222,7 +223,8 @@ class SlotStateT {
       noexcept(kNoThrow) {
     const ParametersT<Scalar>& p = model_->parameters();
     const WheelVectorT<Scalar> nu_dot = coopdyn::robotVelocities(p, qN_ddot);
-    const WheelVectorT<Scalar> f = K_ * nu_dot + h_ + slot_force_ * slotDirection();
+    const WheelVectorT<Scalar> f =
+        coopdyn::robotDynamicForces(K_, nu_dot, h_) + slot_force_ * slotDirection();
     return coopdyn::wheelForces(p, f) + resistanceTorque(options);
   }
 
