@@ -121,12 +121,13 @@ inline void frictionFacetsToKeep(const FrictionPolygon& polygon, double ax, doub
   for (int k = 0; k < n; ++k) {
     // Facet k's stretch of t lies between w[k] (its first vertex) and w[1 + k] (its second):
     // rising for an upper line, falling for a lower one; the chain's ends reach on to infinity.
+    // Bitwise, not short-circuit: the outcomes follow the facets' angles, which no branch predicts.
     const int own = kind[1 + k];
     const bool first = kind[k] != own, last = kind[2 + k] != own;
     const double w0 = w[k], w1 = w[1 + k];
-    const bool upper = (w1 >= t1 || last) && (w0 <= t2 || first);
-    const bool lower = (w0 >= t1 || first) && (w1 <= t2 || last);
-    keep[k] = own == 0 || (own > 0 ? upper : lower);
+    const bool upper = ((w1 >= t1) | last) & ((w0 <= t2) | first);
+    const bool lower = ((w0 >= t1) | first) & ((w1 <= t2) | last);
+    keep[k] = (own == 0) | ((own > 0) & upper) | ((own < 0) & lower);
   }
 }
 
