@@ -2,8 +2,10 @@
 // independent method: every vertex of the polygon, as the intersection of
 // two rows that meets all the others, and the least and greatest y over them.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -136,6 +138,35 @@ Interval uRange(const std::vector<ConstraintRow>& rows, int count, double x) {
 }
 
 }  // namespace
+
+TEST_CASE("the friction polygon's directions are cos and sin of their angles; opposite ones negated exactly",
+          "[plan]") {
+  PlanLimits limits;
+  limits.tau_max.setConstant(0.5);
+  limits.mu = 0.05;
+  for (const int facets : {3, 7, 8, 32, 64}) {
+    limits.friction_facets = facets;
+    const FrictionPolygon polygon(limits);
+    double worst = 0.0;
+    for (int k = 0; k < facets; ++k) {
+      const double angle = 2.0 * EIGEN_PI * k / facets, vertex = 2.0 * EIGEN_PI * (k + 0.5) / facets;
+      worst = std::max({worst, std::abs(polygon.cosine[k] - std::cos(angle)),
+                        std::abs(polygon.sine[k] - std::sin(angle)),
+                        std::abs(polygon.vertexCosine[k] - std::cos(vertex)),
+                        std::abs(polygon.vertexSine[k] - std::sin(vertex))});
+    }
+    INFO(facets << " facets: worst difference from std::cos and std::sin " << worst);
+    CHECK(worst <= 4 * std::numeric_limits<double>::epsilon());
+    CHECK(polygon.opposites() == (facets % 2 == 0 ? facets / 2 : facets));
+    for (int k = polygon.opposites(); k < facets; ++k) {
+      const int o = k - polygon.opposites();
+      CHECK(polygon.cosine[k] == -polygon.cosine[o]);
+      CHECK(polygon.sine[k] == -polygon.sine[o]);
+      CHECK(polygon.vertexCosine[k] == -polygon.vertexCosine[o]);
+      CHECK(polygon.vertexSine[k] == -polygon.vertexSine[o]);
+    }
+  }
+}
 
 TEST_CASE("the friction facets left out bound u nowhere on the range of x, and only there", "[plan]") {
   // Every facet's row against the rows kept for x in [0, xHi]: the same range of u at every x

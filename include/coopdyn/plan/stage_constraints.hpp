@@ -52,7 +52,10 @@ struct ConstraintRow {
 /// The directions of the friction polygon's facets, cos and sin of 2 pi k / n,
 /// its inradius per unit circumradius, cos(pi / n), and its vertices on the
 /// unit circle, vertex k between facets k and k + 1 at angle 2 pi (k + 1/2) / n:
-/// computed once.
+/// computed once. For an even n the second half is the first negated (facet
+/// k + n/2 faces away from facet k, to the last bit), so that the facet
+/// selection computes half of the facets' products and negates them for the
+/// others.
 struct FrictionPolygon {
   int facets = 0;
   double inscribed = 1.0;
@@ -66,13 +69,23 @@ struct FrictionPolygon {
       : facets(limits.hasFriction() ? limits.friction_facets : 0) {
     if (facets == 0) return;
     inscribed = std::cos(EIGEN_PI / facets);
-    for (int k = 0; k < facets; ++k) {
+    const int computed = opposites();
+    for (int k = 0; k < computed; ++k) {
       cosine[k] = std::cos(2.0 * EIGEN_PI * k / facets);
       sine[k] = std::sin(2.0 * EIGEN_PI * k / facets);
       vertexCosine[k] = std::cos(2.0 * EIGEN_PI * (k + 0.5) / facets);
       vertexSine[k] = std::sin(2.0 * EIGEN_PI * (k + 0.5) / facets);
     }
+    for (int k = computed; k < facets; ++k) {
+      cosine[k] = -cosine[k - computed];
+      sine[k] = -sine[k - computed];
+      vertexCosine[k] = -vertexCosine[k - computed];
+      vertexSine[k] = -vertexSine[k - computed];
+    }
   }
+
+  /// n / 2 for an even n: facet k + n/2 is facet k negated; n for an odd n (no opposite facets).
+  int opposites() const noexcept { return facets % 2 == 0 ? facets / 2 : facets; }
 };
 
 namespace detail {
@@ -104,10 +117,17 @@ inline void frictionFacetsToKeep(const FrictionPolygon& polygon, double ax, doub
   const double radius = r / polygon.inscribed;  // the vertices' circle: 1, or 0 without load
   const double band =
       kZeroCoefficient * (1.0 + std::abs(bx) + std::abs(by) + std::abs(r) + std::abs(cx) + std::abs(cy));
-  for (int k = 0; k < n; ++k) {
+  // For an even n, facet and vertex k + n/2 are k's negated (FrictionPolygon), so are their p and
+  // A x V, exactly: negation commutes with the products and the difference, and the band is symmetric.
+  const int computed = polygon.opposites();
+  for (int k = 0; k < computed; ++k) {
     const double p = polygon.cosine[k] * ax + polygon.sine[k] * ay;
     kind[1 + k] = static_cast<int>(p > band) - static_cast<int>(p < -band);
     w[1 + k] = radius * (ax * polygon.vertexSine[k] - ay * polygon.vertexCosine[k]);
+  }
+  for (int k = computed; k < n; ++k) {
+    kind[1 + k] = -kind[1 + k - computed];
+    w[1 + k] = -w[1 + k - computed];
   }
   kind[0] = kind[n];
   kind[n + 1] = kind[1];
