@@ -118,7 +118,7 @@ class SplinePathT {
       if (k + 1 < s_.size()) {
         in.inverseWidth = Scalar(1) / (s_[k + 1] - s_[k]);
         in.hermite = hermiteCoefficients(k);
-        pReference = hermite(k, Scalar(0.5));
+        pReference = polynomial(in.hermite, Scalar(0.5));
       }
       in.theta = tangentAngle(pReference, theta_[k]);
       const Vector2 e = unitTangent(pReference);
