@@ -39,6 +39,7 @@
 #include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/model_base.hpp"
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/robot_dynamic_forces.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/rolling_resistance.hpp"
 #include "coopdyn/core/select.hpp"

@@ -33,7 +33,6 @@
 
 #include "coopdyn/core/inline.hpp"
 #include "coopdyn/core/parameters.hpp"
-#include "coopdyn/core/robot_dynamic_forces.hpp"
 #include "coopdyn/core/robot_velocities.hpp"
 #include "coopdyn/core/types.hpp"
 #include "coopdyn/pinned/beam_frame_terms.hpp"
