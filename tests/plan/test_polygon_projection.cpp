@@ -157,9 +157,9 @@ TEST_CASE("the friction polygon's directions are cos and sin of their angles; op
     }
     INFO(facets << " facets: worst difference from std::cos and std::sin " << worst);
     CHECK(worst <= 4 * std::numeric_limits<double>::epsilon());
-    CHECK(polygon.opposites() == (facets % 2 == 0 ? facets / 2 : facets));
-    for (int k = polygon.opposites(); k < facets; ++k) {
-      const int o = k - polygon.opposites();
+    CHECK(polygon.independentFacets() == (facets % 2 == 0 ? facets / 2 : facets));
+    for (int k = polygon.independentFacets(); k < facets; ++k) {
+      const int o = k - polygon.independentFacets();
       CHECK(polygon.cosine[k] == -polygon.cosine[o]);
       CHECK(polygon.sine[k] == -polygon.sine[o]);
       CHECK(polygon.vertexCosine[k] == -polygon.vertexCosine[o]);

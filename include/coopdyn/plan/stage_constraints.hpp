@@ -69,7 +69,7 @@ struct FrictionPolygon {
       : facets(limits.hasFriction() ? limits.friction_facets : 0) {
     if (facets == 0) return;
     inscribed = std::cos(EIGEN_PI / facets);
-    const int computed = opposites();
+    const int computed = independentFacets();
     for (int k = 0; k < computed; ++k) {
       cosine[k] = std::cos(2.0 * EIGEN_PI * k / facets);
       sine[k] = std::sin(2.0 * EIGEN_PI * k / facets);
@@ -84,8 +84,9 @@ struct FrictionPolygon {
     }
   }
 
-  /// n / 2 for an even n: facet k + n/2 is facet k negated; n for an odd n (no opposite facets).
-  int opposites() const noexcept { return facets % 2 == 0 ? facets / 2 : facets; }
+  /// The facets whose directions are computed, 0 .. independentFacets() - 1: n / 2 for an even
+  /// n, where facet k + n/2 is facet k negated; all n for an odd n (no facet has an opposite).
+  int independentFacets() const noexcept { return facets % 2 == 0 ? facets / 2 : facets; }
 };
 
 namespace detail {
@@ -119,7 +120,7 @@ inline void frictionFacetsToKeep(const FrictionPolygon& polygon, double ax, doub
       kZeroCoefficient * (1.0 + std::abs(bx) + std::abs(by) + std::abs(r) + std::abs(cx) + std::abs(cy));
   // For an even n, facet and vertex k + n/2 are k's negated (FrictionPolygon), so are their p and
   // A x V, exactly: negation commutes with the products and the difference, and the band is symmetric.
-  const int computed = polygon.opposites();
+  const int computed = polygon.independentFacets();
   for (int k = 0; k < computed; ++k) {
     const double p = polygon.cosine[k] * ax + polygon.sine[k] * ay;
     kind[1 + k] = static_cast<int>(p > band) - static_cast<int>(p < -band);
