@@ -326,6 +326,7 @@ PlantTools plantTools(const Parameters& p, const std::function<FormationState(do
           return state.forces(s.qN_ddot, options).values();
         } else {
           static_assert(Model::kNumInternalForces == 1, "the forces take one internal force");
+          static_cast<void>(options);  // captured for the other branch
           return state.forces(s.qN_ddot, s.internal_forces(0)).values();
         }
       }();

@@ -115,10 +115,6 @@ struct ForwardSolutionArrays {
   nb::object internal_force, perpendicular;  // float and bool, or (n,) each
 };
 
-const char* const kDocQ =
-    "q: generalised coordinates, (9,) or (n, 9): [x_M, y_M, phi, beta_1, alpha_11, "
-    "alpha_21, beta_2, alpha_12, alpha_22] (m, rad)";
-
 /// What a model offers beyond the contract (none by default).
 template <typename Handle>
 void bindExtras(nb::class_<Handle>&) {}
@@ -339,10 +335,12 @@ void bindModel(nb::module_& m) {
   using Traits = ModelTraits<Model>;
   using Options = typename Model::Options;
   using Forces = typename Traits::Forces;
-  constexpr int N = Model::kNumCoordinates;
-  constexpr int K = Model::kNumInternalForces;
-  constexpr int C = Model::kNumConstraints;
-  constexpr int P = Model::kNumDynamicParameters;
+  // static: Clang 14 rejects row<4>(v, i) in the lambdas below once they
+  // capture a plain constexpr local (row<N>) implicitly.
+  static constexpr int N = Model::kNumCoordinates;
+  static constexpr int K = Model::kNumInternalForces;
+  static constexpr int C = Model::kNumConstraints;
+  static constexpr int P = Model::kNumDynamicParameters;
   static const std::string name = className(Traits::kName);
   static const std::string doc =
       "The " + modelDescription(Traits::kName) + " (registry name '" + Traits::kName +

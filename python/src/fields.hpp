@@ -29,7 +29,9 @@ void bindFields(nb::class_<T>& cls, const char* className, Fields fields) {
           }
         });
         if (used == kwargs.size()) return;
-        for (auto [key, value] : kwargs) {
+        for (const auto& item : kwargs) {
+          // Not a structured binding: C++17 lambdas cannot capture one.
+          const nb::handle key = item.first;
           bool known = false;
           fields([&](const char* name, auto, const char*) { known = known || nb::str(name).equal(key); });
           if (!known) {

@@ -114,7 +114,6 @@ namespace {
 
 // The ground-force layout of the pinned beam: 4 torques, then Fx and Fy of the 4 wheels.
 struct ForceRows {
-  static constexpr int kSize = 12;
   static constexpr int kTorque = 0;
   static constexpr int kFx = 4;
   static constexpr int kFy = 8;

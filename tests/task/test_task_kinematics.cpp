@@ -46,7 +46,12 @@ VelocityProfileT<Scalar> randomProfile(std::mt19937& rng) {
     if (hold(rng) == 0) {
       profile.hold(Scalar(dur(rng)));
     } else {
-      profile.add(Scalar(dur(rng)), Scalar(val(rng)));
+      // One draw per statement: the order in which a call's arguments are
+      // evaluated is unspecified (GCC and Clang differ), and the samples
+      // must not depend on the compiler.
+      const double target = val(rng);
+      const double duration = dur(rng);
+      profile.add(Scalar(duration), Scalar(target));
     }
   }
   return profile;
@@ -145,9 +150,17 @@ TEMPLATE_TEST_CASE("profile derivatives match central differences", "[profile]",
       rateScale = std::max(rateScale, d / T);
       accelScale = std::max(accelScale, d / (T * T));
     }
+    // The profile is C2 and its third derivative jumps at the junctions
+    // (t = 0 and each segment's end), where the central difference of the
+    // rate is first-order accurate only: those stencils are skipped.
+    std::vector<double> junctions{0.0};
+    for (int k = 0; k < p.size(); ++k) junctions.push_back(junctions.back() + double(p.segment(k).duration));
     std::uniform_real_distribution<double> tt(-0.5, double(p.duration()) + 0.5);
     for (int i = 0; i < 20; ++i) {
       const double t = tt(rng);
+      const bool straddles = std::any_of(junctions.begin(), junctions.end(),
+                                         [&](double j) { return std::abs(t - j) <= 1.5 * h; });
+      if (straddles) continue;
       const ProfileSampleT<TestType> s = p.evaluate(TestType(t));
       const ProfileSampleT<TestType> a = p.evaluate(TestType(t - h)), b = p.evaluate(TestType(t + h));
       const double fdRate = (double(b.value) - double(a.value)) / (2 * h);

@@ -100,6 +100,7 @@ struct ParametersT {
     return p;
   }
 
+#if COOPDYN_HAS_EXCEPTIONS
   /// Throws ParameterError naming the first non-physical field, its value
   /// and its range: NaN or Inf anywhere, a value outside its physical range,
   /// a zero total mass, or an Iz11 too small for M_N to be well conditioned.
@@ -183,6 +184,7 @@ struct ParametersT {
     os << "= " << value << " " << problem;
     throw ParameterError(name, os.str());
   }
+#endif  // COOPDYN_HAS_EXCEPTIONS: without exceptions there is no validate()
 };
 
 using Parameters = ParametersT<double>;

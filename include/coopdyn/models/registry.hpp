@@ -54,6 +54,7 @@ std::vector<std::string> modelNames(std::index_sequence<I...>) {
   return {ModelTraits<std::tuple_element_t<I, RegisteredModels>>::kName...};
 }
 
+#if COOPDYN_HAS_EXCEPTIONS
 template <std::size_t I, typename F>
 decltype(auto) visitModel(const std::string& name, F&& f) {
   using M = std::tuple_element_t<I, RegisteredModels>;
@@ -65,6 +66,7 @@ decltype(auto) visitModel(const std::string& name, F&& f) {
     return detail::visitModel<I + 1>(name, std::forward<F>(f));
   }
 }
+#endif
 template <typename F, std::size_t... I>
 void forEachModel(F& f, std::index_sequence<I...>) {
   (f(ModelTag<std::tuple_element_t<I, RegisteredModels>>{}), ...);
@@ -88,11 +90,14 @@ inline UnknownModelError::UnknownModelError(const std::string& name)
 
 /// Calls f(ModelTag<M>{}) for the registered model M named name and returns
 /// what it returns (every model's call must return the same type).
-/// @throws UnknownModelError for a name no model has
+/// @throws UnknownModelError for a name no model has (without exceptions
+/// there is no visitModel(); forEachModel() needs no name)
+#if COOPDYN_HAS_EXCEPTIONS
 template <typename F>
 decltype(auto) visitModel(const std::string& name, F&& f) {
   return detail::visitModel<0>(name, std::forward<F>(f));
 }
+#endif
 
 /// Calls f(ModelTag<M>{}) for every registered model M, in registry order.
 template <typename F>
