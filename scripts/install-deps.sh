@@ -5,6 +5,9 @@ packages=(build-essential cmake ninja-build git libeigen3-dev libsundials-dev ca
           libcli11-dev python3-matplotlib python3-venv python3-dev)
 # Doxygen only for CI's API reference (the `docs` target): it pulls in LLVM.
 [ "${COOPDYN_WITH_DOCS:-0}" != 1 ] || packages+=(doxygen)
+# Clang only for CI's Release build (scripts/test.sh), with its OpenMP, which
+# SUNDIALS' CMake configuration asks for.
+[ "${COOPDYN_WITH_CLANG:-0}" != 1 ] || packages+=(clang libomp-dev)
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")

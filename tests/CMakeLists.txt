@@ -14,9 +14,15 @@ add_library(coopdyn_test_support STATIC support/lagrange.cpp pinned/pinned_refer
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn)
 target_include_directories(coopdyn_test_support PUBLIC ${COOPDYN_TEST_ROOT})
 
-# coopdyn_add_test(<name> SOURCES <files...> [LIBRARIES <targets...>] [LABELS <labels...>]
-#                  [ALLOCATION_CHECK])
+# coopdyn_add_test(<name> SOURCES <files...> [SCALAR_INSTANTIATIONS <files...>]
+#                  [LIBRARIES <targets...>] [LABELS <labels...>] [ALLOCATION_CHECK])
 # builds one test executable and registers each of its Catch2 cases with ctest.
+# SCALAR_INSTANTIATIONS are the files that explicitly instantiate every class
+# template for double, float and an autodiff scalar (Sophus' practice): their
+# point is that every member compiles for every scalar, which the
+# instrumentation does not change, so the sanitizer build leaves them out (a
+# tenth of its compile time); what they evaluate in double runs under the
+# sanitizers in the other tests.
 # ALLOCATION_CHECK marks an executable that checks that evaluations never touch
 # the heap (support/no_malloc.hpp, test_plan_allocation.cpp). It is not built
 # with the sanitizers: what an evaluation allocates is fixed by its types, the
@@ -24,9 +30,12 @@ target_include_directories(coopdyn_test_support PUBLIC ${COOPDYN_TEST_ROOT})
 # sanitizers in the other tests; and these executables, which instantiate every
 # tool for every model in double and float, are among the costliest to compile.
 function(coopdyn_add_test name)
-  cmake_parse_arguments(ARG "ALLOCATION_CHECK" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "ALLOCATION_CHECK" "" "SOURCES;SCALAR_INSTANTIATIONS;LIBRARIES;LABELS" ${ARGN})
   if(ARG_ALLOCATION_CHECK AND COOPDYN_SANITIZE)
     return()
+  endif()
+  if(NOT COOPDYN_SANITIZE)
+    list(APPEND ARG_SOURCES ${ARG_SCALAR_INSTANTIATIONS})
   endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:coopdyn_catch_main>)
   target_link_libraries(${name} PRIVATE coopdyn::coopdyn Catch2::Catch2 coopdyn_test_support ${ARG_LIBRARIES})

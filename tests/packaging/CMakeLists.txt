@@ -15,29 +15,52 @@ add_test(NAME "readme: quickstart compiles and runs" COMMAND readme_quickstart)
 # 2. Install into a temporary prefix and build an outside project against it:
 #    header-only with find_package(coopdyn) and SUNDIALS and CasADi unfindable,
 #    with find_package(coopdyn COMPONENTS integrator), and, where CasADi is
-#    found, with coopdyn::casadi.
-get_directory_property(consumer_options COMPILE_OPTIONS)
-add_test(NAME "packaging: install and build an outside project with find_package(coopdyn)"
-         COMMAND ${CMAKE_COMMAND}
-                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
-                 -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
-                 -DGENERATOR=${CMAKE_GENERATOR}
-                 -DSANITIZE=${COOPDYN_SANITIZE}
-                 -DWITH_INTEGRATOR=${COOPDYN_HAVE_INTEGRATOR}
-                 -DWITH_CASADI=${COOPDYN_HAVE_CASADI}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-set_tests_properties("packaging: install and build an outside project with find_package(coopdyn)"
-                     PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+#    found, with coopdyn::casadi. The install is a fixture of the three
+#    consumers, which ctest runs side by side. Not in the sanitizer build: the
+#    installed files and their CMake configuration do not depend on the
+#    instrumentation, and the Release build installs and consumes them.
+if(NOT COOPDYN_SANITIZE)
+  set(consumer_steps header_only)
+  if(COOPDYN_HAVE_INTEGRATOR)
+    list(APPEND consumer_steps integrator)
+  endif()
+  if(COOPDYN_HAVE_CASADI)
+    list(APPEND consumer_steps casadi)
+  endif()
+  foreach(step install ${consumer_steps})
+    if(step STREQUAL "install")
+      set(test_name "packaging: install into a temporary prefix")
+    else()
+      set(test_name "packaging: an outside project builds with find_package(coopdyn) (${step})")
+    endif()
+    add_test(NAME "${test_name}"
+             COMMAND ${CMAKE_COMMAND}
+                     -DSTEP=${step}
+                     -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                     -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
+                     -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+    if(step STREQUAL "install")
+      set_tests_properties("${test_name}" PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed)
+    else()
+      set_tests_properties("${test_name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed)
+    endif()
+  endforeach()
+endif()
 
 # 3. The examples a controller author starts from, built in the tree and run:
 #    the 1 kHz control loop written once over the model (every registered
-#    model), and a consumer compiled with -fno-exceptions. Their own
-#    CMakeLists.txt build them against an installed coopdyn.
+#    model), and a consumer compiled with -fno-exceptions (Release build only:
+#    its point is that coopdyn compiles without exceptions, which the
+#    instrumentation does not change). Their own CMakeLists.txt build them
+#    against an installed coopdyn.
 add_executable(example_control_loop ${PROJECT_SOURCE_DIR}/examples/control_loop/main.cpp)
 target_link_libraries(example_control_loop PRIVATE coopdyn::coopdyn)
 add_test(NAME "examples: the 1 kHz control loop tracks on every registered model" COMMAND example_control_loop)
-add_executable(example_no_exceptions ${PROJECT_SOURCE_DIR}/examples/no_exceptions/main.cpp)
-target_link_libraries(example_no_exceptions PRIVATE coopdyn::coopdyn)
-target_compile_options(example_no_exceptions PRIVATE -fno-exceptions)
-add_test(NAME "examples: models and a controller compile and run with -fno-exceptions" COMMAND example_no_exceptions)
+if(NOT COOPDYN_SANITIZE)
+  add_executable(example_no_exceptions ${PROJECT_SOURCE_DIR}/examples/no_exceptions/main.cpp)
+  target_link_libraries(example_no_exceptions PRIVATE coopdyn::coopdyn)
+  target_compile_options(example_no_exceptions PRIVATE -fno-exceptions)
+  add_test(NAME "examples: models and a controller compile and run with -fno-exceptions" COMMAND example_no_exceptions)
+endif()
