@@ -7,10 +7,10 @@
 #
 # Two compilers: the Release build with Clang, the sanitizer build with GCC
 # (Debian's default, which the main job and bench/run.sh use), so that both
-# compile the project warning-free. Clang compiles the Release build in about
-# 0.7 of GCC's time (Eigen's and Pinocchio's templates: 107 s against 193 s
-# for bench/pinocchio/pinocchio_peer.cpp); with the sanitizers the two take
-# the same time.
+# compile the project warning-free. Clang compiles the Release build's sources
+# in 0.9 of GCC's time (Eigen's and Pinocchio's templates in 0.6 to 0.7:
+# bench/pinocchio/pinocchio_peer.cpp 122 s against 193 s); with the
+# sanitizers the two take the same time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The Python venv comes first: the Release build compiles the Python extension
