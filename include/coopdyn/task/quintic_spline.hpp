@@ -115,14 +115,15 @@ class QuinticSplineT {
         c.col(kValue + k) = d.col(k) * scale;  // a_k = c^(k)(start) / k!, in p: d/dp = (1/range) d/du
         scale /= range_ * Scalar(k + 1);
       }
-      // The m-th derivative's Taylor coefficients: a_k k! / (k - m)!, k = m .. 5.
-      for (int k = 1; k <= kDegree; ++k) c.col(kDerivative1 + k - 1) = Scalar(k) * c.col(kValue + k);
-      for (int k = 2; k <= kDegree; ++k)
-        c.col(kDerivative2 + k - 2) = Scalar(k * (k - 1)) * c.col(kValue + k);
-      for (int k = 3; k <= kDegree; ++k)
-        c.col(kDerivative3 + k - 3) = Scalar(k * (k - 1) * (k - 2)) * c.col(kValue + k);
-      for (int k = 4; k <= kDegree; ++k)
-        c.col(kDerivative4 + k - 4) = Scalar(k * (k - 1) * (k - 2) * (k - 3)) * c.col(kValue + k);
+      // The m-th derivative's Taylor coefficients a_k k! / (k - m)!, k = m .. 5: 6 - m columns from
+      // `first` (kDerivative1 .. kDerivative4).
+      for (int m = 1, first = kDerivative1; m < kDegree; first += kDegree + 1 - m, ++m) {
+        for (int k = m; k <= kDegree; ++k) {
+          int falling = 1;  // k! / (k - m)!
+          for (int i = 0; i < m; ++i) falling *= k - i;
+          c.col(first + k - m) = Scalar(falling) * c.col(kValue + k);
+        }
+      }
     }
   }
 
@@ -205,8 +206,9 @@ class QuinticSplineT {
   // Each span's Taylor coefficients in t = p - p_j: the value's 6 from column kValue, then those
   // of its first to fourth derivatives (5, 4, 3 and 2 columns), so that evaluation multiplies by
   // no constant.
-  static constexpr int kValue = 0, kDerivative1 = 6, kDerivative2 = 11, kDerivative3 = 15, kDerivative4 = 18;
-  using Coefficients = Eigen::Matrix<Scalar, Dim, 20>;
+  static constexpr int kValue = 0, kDerivative1 = kValue + 6, kDerivative2 = kDerivative1 + 5,
+                       kDerivative3 = kDerivative2 + 4, kDerivative4 = kDerivative3 + 3;
+  using Coefficients = Eigen::Matrix<Scalar, Dim, kDerivative4 + 2>;
   std::vector<Coefficients, Eigen::aligned_allocator<Coefficients>> coefficients_;
 };
 
