@@ -20,20 +20,8 @@ add_test(NAME "readme: quickstart compiles and runs" COMMAND readme_quickstart)
 #    installed files and their CMake configuration do not depend on the
 #    instrumentation, and the Release build installs and consumes them.
 if(NOT COOPDYN_SANITIZE)
-  set(consumer_steps header_only)
-  if(COOPDYN_HAVE_INTEGRATOR)
-    list(APPEND consumer_steps integrator)
-  endif()
-  if(COOPDYN_HAVE_CASADI)
-    list(APPEND consumer_steps casadi)
-  endif()
-  foreach(step install ${consumer_steps})
-    if(step STREQUAL "install")
-      set(test_name "packaging: install into a temporary prefix")
-    else()
-      set(test_name "packaging: an outside project builds with find_package(coopdyn) (${step})")
-    endif()
-    add_test(NAME "${test_name}"
+  function(coopdyn_packaging_test name step)
+    add_test(NAME "${name}"
              COMMAND ${CMAKE_COMMAND}
                      -DSTEP=${step}
                      -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -41,11 +29,21 @@ if(NOT COOPDYN_SANITIZE)
                      -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
                      -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-    if(step STREQUAL "install")
-      set_tests_properties("${test_name}" PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed)
-    else()
-      set_tests_properties("${test_name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed)
-    endif()
+  endfunction()
+  coopdyn_packaging_test("packaging: install into a temporary prefix" install)
+  set_tests_properties("packaging: install into a temporary prefix"
+                       PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed)
+  set(consumer_steps header_only)
+  if(COOPDYN_HAVE_INTEGRATOR)
+    list(APPEND consumer_steps integrator)
+  endif()
+  if(COOPDYN_HAVE_CASADI)
+    list(APPEND consumer_steps casadi)
+  endif()
+  foreach(step ${consumer_steps})
+    set(name "packaging: an outside project builds with find_package(coopdyn) (${step})")
+    coopdyn_packaging_test("${name}" ${step})
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed)
   endforeach()
 endif()
 
