@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "coopdyn/core/parameters.hpp"
+#include "coopdyn/core/types.hpp"
 #include "coopdyn/task/task.hpp"
 #include "csv_writer.hpp"
 
@@ -129,6 +130,16 @@ class ParameterOptions {
   CLI::Option* Iz11Option_ = nullptr;
   CLI::Option* Ix11Option_ = nullptr;
 };
+
+/// The wheels' names in CSV columns and messages, in q_N's order
+/// (alpha_11, alpha_21, alpha_12, alpha_22).
+inline constexpr const char* kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
+
+/// --allocation's values: the internal force of a model with one (the
+/// pinned beam's pin forces along the beam) set to zero, or chosen for the
+/// least wheel torques.
+inline constexpr const char* kZeroInternal = "zero-internal";
+inline constexpr const char* kMinTorque = "min-torque";
 
 /// The shortest time step a task segment (--v_segments, --omega_segments)
 /// or a --torques file may have (s): a thousandth of a wheel drive's 1 ms

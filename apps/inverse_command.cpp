@@ -37,9 +37,6 @@ namespace coopdyn::cli {
 
 namespace {
 
-const char* const kZeroInternal = "zero-internal";
-const char* const kMinTorque = "min-torque";
-
 struct InverseOptions {
   ParameterOptions params;
   TaskOptions task;
@@ -58,8 +55,6 @@ struct InverseOptions {
   MotionOptions motion;  // --path, --trajectory, --formation_angle, --beam_angle
   LimitOptions limits;   // --tau_max, --wheel_speed_max, --report-violations
 };
-
-const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
 
 /// The columns every model writes: the 22 of the paper's Section 5 outputs
 /// (without the paper's constraint forces, which are its Forces), then the

@@ -10,7 +10,6 @@
 namespace coopdyn::cli {
 
 namespace {
-const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
 // A value within this fraction of its limit is on it, not beyond: a plan's
 // active limits come back from the models to rounding (docs/planning.md).
 constexpr double kOnTheLimit = 1e-12;

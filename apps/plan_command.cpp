@@ -31,9 +31,6 @@ namespace coopdyn::cli {
 
 namespace {
 
-const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
-const char* const kZeroInternal = "zero-internal";
-const char* const kMinTorque = "min-torque";
 // The registered models with the planner's quantities (plan::ModelQuantities):
 // every one (the pin and slot's d is the beam's length on a path, plan/slot_quantities.hpp).
 const std::vector<std::string> kPlanModels = {"paper", "pinned", "slot"};

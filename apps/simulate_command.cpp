@@ -53,7 +53,6 @@ class TorqueFileError : public coopdyn::Error {
 };
 
 const char* const kTorqueColumns[kNumWheels] = {"tau_11", "tau_21", "tau_12", "tau_22"};
-const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
 
 /// Wheel torques sampled at increasing times, interpolated between samples.
 ///

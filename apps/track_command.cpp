@@ -74,8 +74,6 @@ struct TrackOptions {
   LimitOptions limits;   // --tau_max, --wheel_speed_max, --report-violations
 };
 
-const char* const kWheelNames[kNumWheels] = {"11", "21", "12", "22"};
-
 // simulateTracking keeps every sample (about 340 bytes each): a run that
 // needs more than this is refused before it starts.
 constexpr double kMaxSampleBytes = 2e9;

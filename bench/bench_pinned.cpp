@@ -61,16 +61,6 @@ const std::vector<PinnedState>& pinnedStates() {
   return states;
 }
 
-const pinned::PinnedModel& pinnedModel() {
-  static const pinned::PinnedModel model(benchParameters());
-  return model;
-}
-
-const coopdyn::PaperModel& paperModel() {
-  static const coopdyn::PaperModel model(benchParameters());
-  return model;
-}
-
 /// Everything a controller or a motor sizing reads at one state.
 struct PinnedEverything {
   coopdyn::WheelMatrix MN;
@@ -116,7 +106,7 @@ bool checkPinned() {
     lib << F.F1, F.F2, F.Fx, F.Fy;
     check("pinned Newton-Euler forces", genericNewtonEulerForces(p, s, 0.0), lib);
     check("pinned KKT forward", genericKktForward(p, s), pinned::forwardDynamics(p, s.q, s.qN_dot, s.tau));
-    const pinned::PinnedState st = pinnedModel().at(s.q, s.qN_dot);
+    const pinned::PinnedState st = benchModel<pinned::PinnedModel>().at(s.q, s.qN_dot);
     check("pinned model class inverse", st.inverseDynamics(s.qN_ddot), zero);
     check("pinned model class forward", st.forwardDynamics(s.tau), genericKktForward(p, s));
     Eigen::Matrix<double, 10, 1> mc;
@@ -135,8 +125,8 @@ void registerPinned() {
   addPinned("pinned_inverse_dynamics/closed_form_min_torque", [&p](const PinnedState& s) -> WheelVector {
     return pinned::inverseDynamics(p, s.q, s.qN_dot, s.qN_ddot, pinned::Allocation::minimumTorque());
   });
-  const pinned::PinnedModel& m = pinnedModel();
-  const coopdyn::PaperModel& paper = paperModel();
+  const pinned::PinnedModel& m = benchModel<pinned::PinnedModel>();
+  const coopdyn::PaperModel& paper = benchModel<coopdyn::PaperModel>();
   addPinned("pinned_inverse_dynamics/model_class", [&m](const PinnedState& s) -> WheelVector {
     return m.at(s.q, s.qN_dot).inverseDynamics(s.qN_ddot);
   });

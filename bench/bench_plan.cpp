@@ -44,16 +44,6 @@ coopdyn::plan::PlanLimits limits(bool friction) {
   return l;
 }
 
-const coopdyn::PaperModel& paperModel() {
-  static const coopdyn::PaperModel model(benchParameters());
-  return model;
-}
-
-const coopdyn::pinned::PinnedModel& pinnedModel() {
-  static const coopdyn::pinned::PinnedModel model(benchParameters());
-  return model;
-}
-
 template <typename Model>
 void wholePlan(benchmark::State& st, const Model& model, bool friction) {
   coopdyn::plan::PathPlanner<Model> planner(model, limits(friction));
@@ -93,7 +83,7 @@ const coopdyn::SplinePath& waypointPath() {
 
 bool checkPlan() {
   // The planned motion is the one tests/plan and tests/python/test_plan_toppra.py check.
-  coopdyn::plan::PathPlanner<coopdyn::PaperModel> planner(paperModel(), limits(false));
+  coopdyn::plan::PathPlanner<coopdyn::PaperModel> planner(benchModel<coopdyn::PaperModel>(), limits(false));
   const double T = planner.plan(taskPath(), kGridpoints).duration();
   Check check(1e-6);
   check.scalar("plan/paper_1000 duration", T, 16.285316966);
@@ -102,13 +92,13 @@ bool checkPlan() {
 
 void registerPlan() {
   benchmark::RegisterBenchmark("plan/paper_1000", [](benchmark::State& st) {
-    wholePlan(st, paperModel(), false);
+    wholePlan(st, benchModel<coopdyn::PaperModel>(), false);
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("plan/pinned_friction_1000", [](benchmark::State& st) {
-    wholePlan(st, pinnedModel(), true);
+    wholePlan(st, benchModel<coopdyn::pinned::PinnedModel>(), true);
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("plan/paper_1000_coefficients", [](benchmark::State& st) {
-    coopdyn::plan::PathPlanner<coopdyn::PaperModel> planner(paperModel(), limits(false));
+    coopdyn::plan::PathPlanner<coopdyn::PaperModel> planner(benchModel<coopdyn::PaperModel>(), limits(false));
     planner.computeCoefficients(taskPath(), kGridpoints);
     for (auto _ : st) {
       planner.computeCoefficients(taskPath(), kGridpoints);
@@ -116,10 +106,10 @@ void registerPlan() {
     }
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("plan/paper_1000_solve", [](benchmark::State& st) {
-    solveOnly(st, paperModel(), false);
+    solveOnly(st, benchModel<coopdyn::PaperModel>(), false);
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("plan/pinned_friction_1000_solve", [](benchmark::State& st) {
-    solveOnly(st, pinnedModel(), true);
+    solveOnly(st, benchModel<coopdyn::pinned::PinnedModel>(), true);
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("spline/path_evaluate", [](benchmark::State& st) {
     const coopdyn::SplinePath& path = waypointPath();
@@ -144,7 +134,7 @@ void registerPlan() {
     }
   });
   benchmark::RegisterBenchmark("spline/paper_inverse_dynamics", [](benchmark::State& st) {
-    const coopdyn::PaperModel& model = paperModel();
+    const coopdyn::PaperModel& model = benchModel<coopdyn::PaperModel>();
     static const std::vector<State> states = makeStates(benchParameters());
     std::size_t i = 0;
     for (auto _ : st) {

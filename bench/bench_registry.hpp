@@ -26,6 +26,14 @@ inline const coopdyn::Parameters& benchParameters() {
   return p;
 }
 
+/// Model of the benchmark's parameters, built (and validated) once, as a
+/// control loop holds it.
+template <typename Model>
+const Model& benchModel() {
+  static const Model m(benchParameters());
+  return m;
+}
+
 inline const std::vector<State>& benchStates() {
   static const std::vector<State> states = makeStates(benchParameters());
   return states;

@@ -10,24 +10,18 @@
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/paper/regressor.hpp"
+#include "support/control_inputs.hpp"
 #include "support/generic_products.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
+using coopdyn_test::randomReference;
 using coopdyn_test::relativeError;
 using Options = EvaluationOptionsT<double>;
 
 namespace {
-
-WheelReference randomReference(RandomModel& rng) {
-  WheelReference ref;
-  ref.qN = rng.vector4(-M_PI, M_PI);
-  ref.qN_dot = rng.wheelSpeeds();
-  ref.qN_ddot = rng.wheelAccelerations();
-  return ref;
-}
 
 WheelVector positive(RandomModel& rng, double lo, double hi) { return rng.vector4(lo, hi); }
 

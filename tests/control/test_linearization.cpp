@@ -10,12 +10,14 @@
 #include "coopdyn/models/registry.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
+#include "support/control_inputs.hpp"
 #include "support/generic_products.hpp"
 #include "support/random_model.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
+using coopdyn_test::widthOptions;
 
 namespace {
 
@@ -32,13 +34,6 @@ StateVectorT<Model> randomState(RandomModel& rng, const Parameters& p) {
   // Wheel speeds away from zero so the exact sign is differentiable.
   x.template tail<4>() = rng.vector4(0.2, 20.0).cwiseProduct(rng.vector4(-1.0, 1.0).cwiseSign());
   return x;
-}
-
-template <typename Model>
-typename ModelTraits<Model>::Options widthOptions(double width) {
-  typename ModelTraits<Model>::Options o;
-  o.resistance_width = width;
-  return o;
 }
 
 // Central differences, the independent reference, at step cbrt(eps) max(1, |x_i|):

@@ -15,10 +15,13 @@
 #include "coopdyn/control/linearization.hpp"
 #include "coopdyn/models/registry.hpp"
 #include "coopdyn/task/task.hpp"
+#include "support/control_inputs.hpp"
 #include "support/random_model.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::RandomModel;
+using coopdyn_test::randomReference;
+using coopdyn_test::widthOptions;
 
 namespace {
 
@@ -27,7 +30,7 @@ using Coordinates = Eigen::Matrix<double, ModelTraits<Model>::kNumCoordinates, 1
 template <typename Model>
 using Theta = typename ModelBase<Model>::Theta;
 template <typename Model>
-using Options = typename ModelTraits<Model>::Options;
+using ModelOptions = typename ModelTraits<Model>::Options;
 template <typename Model>
 constexpr bool kHasInternalForces = ModelTraits<Model>::kNumInternalForces > 0;
 
@@ -49,21 +52,6 @@ Configuration headingsNearTheBeam(RandomModel& rng) {
   return q;
 }
 
-template <typename Model>
-Options<Model> widthOptions(double width) {
-  Options<Model> o;
-  o.resistance_width = width;
-  return o;
-}
-
-WheelReference randomReference(RandomModel& rng) {
-  WheelReference ref;
-  ref.qN = rng.vector4(-M_PI, M_PI);
-  ref.qN_dot = rng.wheelSpeeds();
-  ref.qN_ddot = rng.wheelAccelerations();
-  return ref;
-}
-
 }  // namespace
 
 TEMPLATE_LIST_TEST_CASE("computed torque with an exact model commands the feasible PD acceleration",
@@ -74,7 +62,7 @@ TEMPLATE_LIST_TEST_CASE("computed torque with an exact model commands the feasib
   for (int k = 0; k < 100; ++k) {
     const Parameters p = rng.parameters();
     const Model model(p);
-    const Options<Model> options = widthOptions<Model>(k % 2 == 0 ? 0.0 : 0.05);
+    const ModelOptions<Model> options = widthOptions<Model>(k % 2 == 0 ? 0.0 : 0.05);
     const WheelVector kp = rng.vector4(1.0, 1e4), kd = rng.vector4(1.0, 200.0);
     const ComputedTorqueT<Model> ct(model, kp, kd, options);
     const Coordinates<Model> q = coordinates<Model>(headingsNearTheBeam(rng), p);
@@ -107,7 +95,7 @@ TEMPLATE_LIST_TEST_CASE("Slotine-Li: s is feasible and the adaptive law makes dV
   for (int k = 0; k < 60; ++k) {
     const Parameters p = rng.parameters();
     const Model truth(p);
-    const Options<Model> options = widthOptions<Model>(0.05);
+    const ModelOptions<Model> options = widthOptions<Model>(0.05);
     const WheelVector lambda = rng.vector4(0.5, 20.0), kD = rng.vector4(0.1, 20.0);
     Theta<Model> gamma;
     for (int i = 0; i < gamma.size(); ++i) gamma(i) = rng.uniform(0.01, 10.0);
@@ -199,7 +187,7 @@ struct ClosedLoop {
 
   Parameters p = Parameters::defaults();
   Model model{p};
-  Options<Model> options = widthOptions<Model>(0.05);
+  ModelOptions<Model> options = widthOptions<Model>(0.05);
 
   static WheelVector demand(double t) {
     return WheelVector(0.6 * std::sin(1.3 * t), 0.9 * std::sin(1.1 * t + 0.4), 0.5 * std::cos(0.9 * t),

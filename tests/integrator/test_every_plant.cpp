@@ -18,6 +18,7 @@
 #include "coopdyn/models/registry.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/task/task.hpp"
+#include "support/linspace.hpp"
 #include "support/random_model.hpp"
 
 using coopdyn::IntegratorOptions;
@@ -27,14 +28,9 @@ using coopdyn::SimulationSample;
 using coopdyn::Task;
 using coopdyn::Trajectory;
 using coopdyn::WheelVector;
+using coopdyn_test::linspace;
 
 namespace {
-
-std::vector<double> linspace(double a, double b, int n) {
-  std::vector<double> t(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = a + (b - a) * i / (n - 1);
-  return t;
-}
 
 template <typename Model>
 IntegratorOptions optionsOf() {

@@ -15,8 +15,10 @@
 #include "coopdyn/paper/forward_dynamics.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/paper/kinematics.hpp"
+#include "support/linspace.hpp"
 #include "support/random_model.hpp"
 
+using coopdyn_test::linspace;
 using coopdyn::Configuration;
 using coopdyn::ForwardSimulator;
 using coopdyn::IntegrationMethod;
@@ -30,12 +32,6 @@ using coopdyn::WheelVector;
 namespace {
 
 using State = Eigen::Matrix<double, 13, 1>;
-
-std::vector<double> linspace(double a, double b, int n) {
-  std::vector<double> t(n);
-  for (int i = 0; i < n; ++i) t[i] = a + (b - a) * i / (n - 1);
-  return t;
-}
 
 // The invariants of docs/model.md: phi - (beta_1 + beta_2)/2 and
 // beta_j - r (alpha_1j - alpha_2j) / (2 l1).

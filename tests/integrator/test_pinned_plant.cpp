@@ -17,6 +17,7 @@
 #include "coopdyn/pinned.hpp"
 #include "coopdyn/simulation/forward_simulation.hpp"
 #include "coopdyn/task/task.hpp"
+#include "support/linspace.hpp"
 #include "support/random_model.hpp"
 
 using coopdyn::Configuration;
@@ -29,14 +30,9 @@ using coopdyn::SimulationSample;
 using coopdyn::Task;
 using coopdyn::Trajectory;
 using coopdyn::WheelVector;
+using coopdyn_test::linspace;
 
 namespace {
-
-std::vector<double> linspace(double a, double b, int n) {
-  std::vector<double> t(n);
-  for (int i = 0; i < n; ++i) t[i] = a + (b - a) * i / (n - 1);
-  return t;
-}
 
 IntegratorOptions pinnedOptions() {
   IntegratorOptions o;

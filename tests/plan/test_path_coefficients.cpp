@@ -12,18 +12,14 @@
 #include "coopdyn/pinned.hpp"
 #include "coopdyn/plan/plan.hpp"
 #include "coopdyn/slot.hpp"
+#include "support/tasks.hpp"
 #include "support/tolerance.hpp"
 
 using namespace coopdyn;
 using coopdyn_test::relativeError;
+using coopdyn_test::taskWith;
 
 namespace {
-
-Task taskWith(Formation formation) {
-  Task task = Task::defaultTask();
-  task.formation = formation;
-  return task;
-}
 
 // The evaluation of ModelQuantities at (s_dot, s_ddot) along the path.
 template <typename Model>

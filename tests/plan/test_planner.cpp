@@ -12,8 +12,10 @@
 #include "coopdyn/coopdyn.hpp"
 #include "coopdyn/pinned.hpp"
 #include "coopdyn/plan/plan.hpp"
+#include "support/tasks.hpp"
 
 using namespace coopdyn;
+using coopdyn_test::taskWith;
 
 namespace {
 
@@ -23,12 +25,6 @@ plan::PlanLimits defaultLimits(bool friction) {
   limits.wheel_speed_max = 8.0;
   if (friction) limits.mu = 0.05;
   return limits;
-}
-
-Task taskWith(Formation formation) {
-  Task task = Task::defaultTask();
-  task.formation = formation;
-  return task;
 }
 
 // The worst use of each limit over the plan (fraction of the limit), and the

@@ -5,6 +5,13 @@
 
 namespace coopdyn_test {
 
+/// The default task with another formation.
+inline coopdyn::Task taskWith(coopdyn::Formation formation) {
+  coopdyn::Task task = coopdyn::Task::defaultTask();
+  task.formation = formation;
+  return task;
+}
+
 /// An abreast task of 20 s that speeds up, reverses and turns both ways (the
 /// beam perpendicular to M's path throughout: the pinned beam's perpendicular set).
 inline coopdyn::Task abreastTask() {

@@ -70,7 +70,7 @@ Agreement agreement(const Task& task, double h, double psi) {
 }
 
 // A curved route for the kinematic checks.
-Eigen::Matrix2Xd route() {
+Eigen::Matrix2Xd curvedRoute() {
   Eigen::Matrix2Xd w(2, 9);
   w << 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0,  //
       0.0, 0.2, 0.8, 1.0, 0.5, -0.2, -0.4, 0.0, 0.6;
@@ -118,7 +118,7 @@ TEST_CASE("the default task's path sampled as waypoints gives its torques to the
 
 TEST_CASE("any beam angle gives rigid-beam kinematics that the pinned beam follows exactly", "[path]") {
   const Parameters p = Parameters::defaults();
-  const SplinePath path(route());
+  const SplinePath path(curvedRoute());
   const double L = path.length();
   std::vector<BeamAngleProfile> beams = {
       BeamAngleProfile::constant(0.0), BeamAngleProfile::constant(EIGEN_PI / 2),
@@ -156,7 +156,7 @@ TEST_CASE("any beam angle gives rigid-beam kinematics that the pinned beam follo
 TEST_CASE("the paper model's mismatch is D's phi row against the motion; zero for tandem and abreast",
           "[path]") {
   const Parameters p = Parameters::defaults();
-  const SplinePath path(route());
+  const SplinePath path(curvedRoute());
   for (const double psi : {0.0, double(EIGEN_PI / 2), double(-EIGEN_PI / 2), double(EIGEN_PI), 0.5}) {
     const PathMotion motion(p, path, BeamAngleProfile::constant(psi));
     double largest = 0.0, worst = 0.0;

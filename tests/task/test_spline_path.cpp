@@ -21,7 +21,7 @@ using namespace coopdyn;
 namespace {
 
 // An irregular route: a slalom with uneven spacing.
-Eigen::Matrix2Xd route() {
+Eigen::Matrix2Xd slalom() {
   Eigen::Matrix2Xd w(2, 11);
   w << 0.0, 1.0, 2.2, 3.0, 4.1, 5.0, 6.3, 7.0, 7.6, 8.5, 9.0,  //
       0.0, 0.3, 1.0, 1.1, 0.4, -0.5, -0.6, 0.2, 1.2, 1.9, 2.0;
@@ -49,7 +49,7 @@ double chordLength(const QuinticSplineT<double, 2>& c, double u0, double u1, int
 }  // namespace
 
 TEST_CASE("the quintic spline's power form equals Eigen's B-spline evaluation", "[path]") {
-  const Eigen::Matrix2Xd w = route();
+  const Eigen::Matrix2Xd w = slalom();
   const SplinePath path(w);
   const QuinticSplineT<double, 2>& c = path.curve();
   const double range = c.back() - c.front();
@@ -74,7 +74,7 @@ TEST_CASE("a path point equals the closed forms of Eigen's own spline derivative
   // Independent of the power form and of the reciprocal powers of sigma:
   // Eigen's B-spline derivatives at the same parameter, the curvature
   // kappa = (c' x c'') / |c'|^3 and its derivatives by the quotient rule, each power divided.
-  const SplinePath path(route());
+  const SplinePath path(slalom());
   const QuinticSplineT<double, 2>& c = path.curve();
   const double range = c.back() - c.front();
   const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -128,7 +128,7 @@ TEST_CASE("theta is the tangent's atan2 to a few roundings, on gentle and on tig
   }
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (const Eigen::Matrix2Xd& w : {route(), hairpin}) {
+  for (const Eigen::Matrix2Xd& w : {slalom(), hairpin}) {
     const SplinePath path(w);
     double worst = 0.0;
     for (int i = 0; i < 20000; ++i) {
@@ -145,7 +145,7 @@ TEST_CASE("theta is the tangent's atan2 to a few roundings, on gentle and on tig
 
 TEST_CASE("the path passes through every waypoint, at s = 0 and s = L at the ends", "[path]") {
   for (int n = 2; n <= 11; ++n) {
-    const Eigen::Matrix2Xd w = route().leftCols(n);
+    const Eigen::Matrix2Xd w = slalom().leftCols(n);
     const SplinePath path(w);
     CHECK(path.waypointArcLength(0) == 0.0);
     CHECK(path.waypointArcLength(n - 1) == path.length());
@@ -169,7 +169,7 @@ TEST_CASE("the path passes through every waypoint, at s = 0 and s = L at the end
 }
 
 TEST_CASE("the arc length is accurate to kArcLengthTolerance (chord sums of Eigen's spline)", "[path]") {
-  const SplinePath path(route());
+  const SplinePath path(slalom());
   const QuinticSplineT<double, 2>& c = path.curve();
   const double range = c.back() - c.front();
   double worst = 0.0;
@@ -185,7 +185,7 @@ TEST_CASE("the arc length is accurate to kArcLengthTolerance (chord sums of Eige
 }
 
 TEST_CASE("theta, kappa, kappa' and kappa'' are the s-derivatives of position and of each other", "[path]") {
-  const SplinePath path(route());
+  const SplinePath path(slalom());
   const double h = 1e-4;
   double worst[4] = {0, 0, 0, 0};
   for (double s = 0.05; s < path.length() - 0.05; s += 0.0917) {
@@ -205,7 +205,7 @@ TEST_CASE("theta, kappa, kappa' and kappa'' are the s-derivatives of position an
 
 TEST_CASE("the path is C4 across the spline's knots; its fifth derivative jumps there (negative control)",
           "[path]") {
-  const SplinePath path(route());
+  const SplinePath path(slalom());
   const std::vector<double>& knots = path.knotArcLengths();
   REQUIRE(knots.size() >= 4);
   const double d = 1e-7, h = 1e-3;
@@ -256,17 +256,17 @@ TEST_CASE("waypoint lists that make no path are refused, naming the waypoint", "
     }
   };
   CHECK(index(Eigen::Matrix2Xd(2, 0)) == -1);
-  CHECK(index(route().leftCols(1)) == -1);
-  Eigen::Matrix2Xd w = route();
+  CHECK(index(slalom().leftCols(1)) == -1);
+  Eigen::Matrix2Xd w = slalom();
   w.col(4) = w.col(3);
   CHECK(index(w) == 4);
-  w = route();
+  w = slalom();
   w(1, 6) = std::numeric_limits<double>::quiet_NaN();
   CHECK(index(w) == 6);
-  w = route();
+  w = slalom();
   w(0, 2) = std::numeric_limits<double>::infinity();
   CHECK(index(w) == 2);
-  CHECK(index(route()) == -2);
+  CHECK(index(slalom()) == -2);
   // A path that doubles back on itself through the same line has a cusp.
   Eigen::Matrix2Xd back(2, 3);
   back << 0.0, 1.0, 0.0, 0.0, 0.0, 0.0;
