@@ -2,7 +2,7 @@
 # Builds coopdyn with -Wall -Wextra -Wpedantic -Werror and runs the whole test
 # suite, builds the API reference (Doxygen, warnings as errors), installs the
 # Python package from that same build into build/pyvenv-python and runs its
-# tests (tests/python), then builds and runs the C++ suite again under
+# tests (tests/python), and builds and runs the C++ suite again under
 # AddressSanitizer and UndefinedBehaviorSanitizer. `.ci/run` calls this script.
 #
 # Two compilers: the Release build with Clang, the sanitizer build with GCC
@@ -39,6 +39,23 @@ release_options=(-DCMAKE_BUILD_TYPE=Release -DCOOPDYN_WERROR=ON -DCOOPDYN_BUILD_
 cmake -S . -B build/ci -G Ninja "${release_options[@]}" -DPython_EXECUTABLE="$PWD/$pyvenv/bin/python" \
       "${compiler_launcher[@]}"
 cmake --build build/ci -j "$jobs"
+
+echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer), in the background"
+# Without CasADi: libcasadi is not instrumented, and its process-lifetime
+# allocations would read as leaks; the Release build runs its tests.
+# It compiles at the lowest priority beside the three steps that follow, which
+# leave a core idle much of the time (Doxygen, pip and pytest run on one
+# core): so the sanitizer build takes the idle core, and the steps in front
+# keep theirs. In its own process group, so that a failure in front stops it.
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOOPDYN_WERROR=ON "${compiler_launcher[@]}" \
+      -DCMAKE_CXX_COMPILER="$(command -v g++)" -DCMAKE_C_COMPILER="$(command -v gcc)" \
+      -DCOOPDYN_SANITIZE=ON -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_WITH_CASADI=OFF
+sanitize_log=build/sanitize/build.log
+setsid nice -n 19 cmake --build build/sanitize -j "$jobs" >"$sanitize_log" 2>&1 &
+sanitize_build=$!
+trap 'kill -TERM -- "-$sanitize_build" 2>/dev/null || true' EXIT
+
+echo "== Release tests"
 ctest --test-dir build/ci --output-on-failure -j "$jobs"
 
 echo "== API reference (Doxygen; any warning fails)"
@@ -56,12 +73,11 @@ status=0
 "$pyvenv/bin/python" -m pytest -q tests/python || status=$?
 if [ "$status" -ne 0 ] && [ "$status" -ne 5 ]; then exit "$status"; fi
 
-echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
-# Without CasADi: libcasadi is not instrumented, and its process-lifetime
-# allocations would read as leaks; the Release build runs its tests.
-cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOOPDYN_WERROR=ON "${compiler_launcher[@]}" \
-      -DCMAKE_CXX_COMPILER="$(command -v g++)" -DCMAKE_C_COMPILER="$(command -v gcc)" \
-      -DCOOPDYN_SANITIZE=ON -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_WITH_CASADI=OFF
-cmake --build build/sanitize -j "$jobs"
+echo "== sanitizer build: its output ($sanitize_log)"
+status=0
+wait "$sanitize_build" || status=$?
+trap - EXIT
+cat "$sanitize_log"
+if [ "$status" -ne 0 ]; then exit "$status"; fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE no_sanitize
