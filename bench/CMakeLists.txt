@@ -15,6 +15,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/pinocchio/CoopdynPinocchio.cmake)
 coopdyn_find_pinocchio()
 
 add_executable(coopdyn_bench bench_main.cpp)
+# Its sources wait for the generated C (below), so they compile last: in three
+# units rather than one, on both cores, the build ends sooner.
+set_target_properties(coopdyn_bench PROPERTIES UNITY_BUILD_BATCH_SIZE 3)
 target_link_libraries(coopdyn_bench PRIVATE coopdyn::coopdyn benchmark::benchmark)
 # The generic products (D^T M D), the baseline of the closed forms, are test code.
 target_include_directories(coopdyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
