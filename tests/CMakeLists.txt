@@ -6,6 +6,12 @@ set(COOPDYN_TEST_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 # One Catch2 main, compiled once and shared by every test executable.
 add_library(coopdyn_catch_main OBJECT catch_main.cpp)
 target_link_libraries(coopdyn_catch_main PUBLIC Catch2::Catch2)
+# Catch2's runner is not what the sanitizers check: without their
+# instrumentation it compiles in 11 s instead of 29 s (GCC), and links into
+# the instrumented tests as any uninstrumented library does.
+if(COOPDYN_SANITIZE)
+  target_compile_options(coopdyn_catch_main PRIVATE -fno-sanitize=all)
+endif()
 
 # The references that several tests share and that cost the most to compile
 # (the nested autodiff of the kinetic energy, the pinned beam's and the pin and
