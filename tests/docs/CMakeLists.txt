@@ -24,7 +24,7 @@ if(Python3_Interpreter_FOUND AND TARGET coopdyn_app)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_claims.py $<TARGET_FILE:coopdyn_app>
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties("docs: the numbers the READMEs state about the default runs are what coopdyn prints"
-                       PROPERTIES LABELS "docs;cli;no_sanitize" TIMEOUT 300)
+                       PROPERTIES LABELS "docs;cli;no_sanitize" TIMEOUT 300 COST 10)  # 10 s: started early
 endif()
 
 # The conventions figure of docs/model.md is drawn by a script in the repository.

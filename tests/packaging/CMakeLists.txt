@@ -30,9 +30,12 @@ if(NOT COOPDYN_SANITIZE)
                      -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
   endfunction()
+  # COST: ctest -j starts the costliest tests first, and these, which configure
+  # and compile an outside project (up to 40 s for the CasADi one), would
+  # otherwise start last and run on one core at the end.
   coopdyn_packaging_test("packaging: install into a temporary prefix" install)
   set_tests_properties("packaging: install into a temporary prefix"
-                       PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed)
+                       PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed COST 100)
   set(consumer_steps header_only)
   if(COOPDYN_HAVE_INTEGRATOR)
     list(APPEND consumer_steps integrator)
@@ -43,7 +46,7 @@ if(NOT COOPDYN_SANITIZE)
   foreach(step ${consumer_steps})
     set(name "packaging: an outside project builds with find_package(coopdyn) (${step})")
     coopdyn_packaging_test("${name}" ${step})
-    set_tests_properties("${name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed)
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed COST 100)
   endforeach()
 endif()
 
@@ -56,6 +59,7 @@ endif()
 add_executable(example_control_loop ${PROJECT_SOURCE_DIR}/examples/control_loop/main.cpp)
 target_link_libraries(example_control_loop PRIVATE coopdyn::coopdyn)
 add_test(NAME "examples: the 1 kHz control loop tracks on every registered model" COMMAND example_control_loop)
+set_tests_properties("examples: the 1 kHz control loop tracks on every registered model" PROPERTIES COST 10)
 if(NOT COOPDYN_SANITIZE)
   add_executable(example_no_exceptions ${PROJECT_SOURCE_DIR}/examples/no_exceptions/main.cpp)
   target_link_libraries(example_no_exceptions PRIVATE coopdyn::coopdyn)
