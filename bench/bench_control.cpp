@@ -50,6 +50,7 @@
 #include "coopdyn/models/registry.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/paper/regressor.hpp"
+#include "support/control_inputs.hpp"
 
 namespace coopdyn_bench {
 
@@ -83,17 +84,12 @@ const coopdyn::Parameters& model() {
 }
 
 /// The paper's model of the benchmark's parameters, held.
-const coopdyn::PaperModel& heldPaper() {
-  static const coopdyn::PaperModel m(benchParameters());
-  return m;
-}
+const coopdyn::PaperModel& heldPaper() { return benchModel<coopdyn::PaperModel>(); }
 
 /// The evaluation options of Model at resistance width `width`.
 template <typename Model = coopdyn::PaperModel>
 typename Model::Options options(double width) {
-  typename Model::Options o;
-  o.resistance_width = width;
-  return o;
+  return coopdyn_test::widthOptions<Model>(width);
 }
 
 WheelVector lambdaGain() { return WheelVector::Constant(20.0); }

@@ -23,13 +23,13 @@
 #include "coopdyn/paper/constraint_forces.hpp"
 #include "coopdyn/paper/energy.hpp"
 #include "coopdyn/paper/forward_dynamics.hpp"
-#include "support/generic_products.hpp"
 #include "coopdyn/paper/inverse_dynamics.hpp"
 #include "coopdyn/paper/kinematics.hpp"
 #include "coopdyn/paper/paper_model.hpp"
 #include "coopdyn/paper/projected_dynamics.hpp"
 #include "generic_dynamic.hpp"
 #include "generic_fixed.hpp"
+#include "support/generic_products.hpp"
 
 namespace {
 
@@ -49,10 +49,7 @@ namespace fix = coopdyn_bench::fixed;
 const coopdyn::Parameters& params() { return coopdyn_bench::benchParameters(); }
 
 /// The model class, built (and validated) once, as a control loop holds it.
-const coopdyn::PaperModel& model() {
-  static const coopdyn::PaperModel m(params());
-  return m;
-}
+const coopdyn::PaperModel& model() { return coopdyn_bench::benchModel<coopdyn::PaperModel>(); }
 
 /// Everything a controller reads at one state.
 struct Everything {
