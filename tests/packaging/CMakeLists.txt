@@ -29,13 +29,14 @@ if(NOT COOPDYN_SANITIZE)
                      -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
                      -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+    # COST: ctest -j starts the costliest tests first, and these, which configure
+    # and compile an outside project (up to 40 s for the CasADi one), would
+    # otherwise start last and run on one core at the end.
+    set_tests_properties("${name}" PROPERTIES COST 100)
   endfunction()
-  # COST: ctest -j starts the costliest tests first, and these, which configure
-  # and compile an outside project (up to 40 s for the CasADi one), would
-  # otherwise start last and run on one core at the end.
   coopdyn_packaging_test("packaging: install into a temporary prefix" install)
   set_tests_properties("packaging: install into a temporary prefix"
-                       PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed COST 100)
+                       PROPERTIES TIMEOUT 300 FIXTURES_SETUP coopdyn_installed)
   set(consumer_steps header_only)
   if(COOPDYN_HAVE_INTEGRATOR)
     list(APPEND consumer_steps integrator)
@@ -46,7 +47,7 @@ if(NOT COOPDYN_SANITIZE)
   foreach(step ${consumer_steps})
     set(name "packaging: an outside project builds with find_package(coopdyn) (${step})")
     coopdyn_packaging_test("${name}" ${step})
-    set_tests_properties("${name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed COST 100)
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED coopdyn_installed)
   endforeach()
 endif()
 
